@@ -1,0 +1,126 @@
+// `nvs coarsen1d ensemble` and `nvs coarsen1d combine`: tau_N experiments (thesis section 4.5).
+#include "cli/coarsen1d_options.hpp"
+#include "cli/commands.hpp"
+#include "coarsen1d/ensemble.hpp"
+#include "coarsen1d/ensemble_defaults.hpp"
+#include "coarsen1d/ensemble_statistics.hpp"
+#include "common/atomic_file.hpp"
+
+#include <charconv>
+#include <memory>
+#include <sstream>
+
+namespace nvs::cli {
+
+namespace {
+
+std::pair<int, int> parse_pair(const std::string& text, char separator, const std::string& option) {
+  const auto at = text.find(separator);
+  int a = 0, b = 0;
+  const bool ok = at != std::string::npos &&
+                  std::from_chars(text.data(), text.data() + at, a).ptr == text.data() + at &&
+                  std::from_chars(text.data() + at + 1, text.data() + text.size(), b).ptr == text.data() + text.size() &&
+                  at > 0 && at + 1 < text.size();
+  if (!ok) throw InputError(option + " '" + text + "': expected two integers separated by '" + separator + "'");
+  return {a, b};
+}
+
+nlohmann::json tolerance_basis(bool user_rtol, bool user_integrator) {
+  if (user_rtol || user_integrator) return "chosen by the user (--rtol/--integrator)";
+  return default_ensemble_tolerance_basis;
+}
+
+std::string summary_text(const nlohmann::json& summary) {
+  std::ostringstream text;
+  text << "coarsen1d ensemble: " << summary["runs"] << " runs from N0 = " << summary["heaps"];
+  if (!summary["exponent"].is_null()) {
+    text << ": tau_N ~ N^p with p = " << summary["exponent"].get<double>() << ", 95% interval ["
+         << summary["exponent_ci95"][0].get<double>() << ", " << summary["exponent_ci95"][1].get<double>()
+         << "] over N = " << summary["fit_range"][0] << ".." << summary["fit_range"][1];
+  }
+  text << " (" << summary["wall_time_s"].get<double>() << " s)\n";
+  return text.str();
+}
+
+}  // namespace
+
+void add_ensemble_commands(CLI::App& group) {
+  struct Options {
+    ModelOptions model;
+    int runs = 0;
+    int heaps = 0;
+    long long seed = -1;
+    unsigned threads = 0;
+    std::string shard = "0/1";
+    std::string fit_range = "3:50";
+    std::string out;
+    bool json = false;
+  };
+  auto o = std::make_shared<Options>();
+  auto* verb = group.add_subcommand("ensemble", "tau_N statistics over many realisations");
+  verb->add_option("--runs", o->runs, "number of realisations")->required();
+  verb->add_option("--heaps", o->heaps, "initial number of heaps N0")->required();
+  verb->add_option("--seed", o->seed, "seed; realisation k uses stream (seed, k)")->required();
+  add_model_options(verb, o->model, false);
+  verb->add_option("--threads", o->threads, "worker threads (default: all cores); results do not depend on it");
+  verb->add_option("--shard", o->shard, "I/K: compute only realisations I, I+K, I+2K, ...")->capture_default_str();
+  verb->add_option("--fit-range", o->fit_range, "NMIN:NMAX of the power-law fit")->capture_default_str();
+  verb->add_option("--out", o->out, "output folder")->required();
+  verb->add_flag("--json", o->json, "print summary.json on stdout");
+  verb->callback([o] {
+    EnsembleSpec spec;
+    if (o->runs < 1) throw InputError("--runs = " + std::to_string(o->runs) + ": need at least 1 run");
+    if (o->heaps < 1) throw InputError("--heaps = " + std::to_string(o->heaps) + ": need at least 1 heap");
+    if (o->seed < 0) throw InputError("--seed = " + std::to_string(o->seed) + ": must be a non-negative integer");
+    spec.runs = o->runs;
+    spec.seed = static_cast<std::uint64_t>(o->seed);
+    spec.threads = o->threads;
+    spec.params = model_params(o->model, false);
+    check_distribution(o->model);
+    spec.initial = {o->heaps, parse_distribution(o->model.dist, "--dist"), o->model.sigma, 1.0};
+    spec.run = run_options(o->model, default_ensemble_rtol, default_ensemble_integrator);
+    const auto [shard_index, shard_count] = parse_pair(o->shard, '/', "--shard");
+    if (shard_count < 1 || shard_index < 0 || shard_index >= shard_count) {
+      throw InputError("--shard '" + o->shard + "': need 0 <= I < K");
+    }
+    spec.shard_index = shard_index;
+    spec.shard_count = shard_count;
+    const auto [fit_min, fit_max] = parse_pair(o->fit_range, ':', "--fit-range");
+    if (fit_min < 2 || fit_max <= fit_min) {
+      throw InputError("--fit-range '" + o->fit_range + "': need 2 <= NMIN < NMAX");
+    }
+    spec.fit_min = fit_min;
+    spec.fit_max = fit_max;
+    ensure_directory(o->out, "--out");
+    const EnsembleData data = run_ensemble(spec);
+    write_ensemble_raw(data, o->out);
+    const nlohmann::json summary =
+        write_ensemble_statistics(data, o->out, tolerance_basis(o->model.rtol != 0.0, !o->model.integrator.empty()));
+    report(o->json, summary, summary_text(summary));
+  });
+
+  struct CombineOptions {
+    std::vector<std::string> dirs;
+    std::string out;
+    bool json = false;
+  };
+  auto c = std::make_shared<CombineOptions>();
+  auto* combine = group.add_subcommand("combine", "merge ensemble shard folders into one experiment");
+  combine->add_option("dirs", c->dirs, "shard folders written by ensemble --shard I/K")->required();
+  combine->add_option("--out", c->out, "output folder")->required();
+  combine->add_flag("--json", c->json, "print summary.json on stdout");
+  combine->callback([c] {
+    std::vector<std::filesystem::path> dirs(c->dirs.begin(), c->dirs.end());
+    const EnsembleData data = combine_shards(dirs);
+    ensure_directory(c->out, "--out");
+    write_ensemble_raw(data, c->out);
+    const bool default_tolerance = data.spec.run.rtol == default_ensemble_rtol &&
+                                   data.spec.run.integrator == default_ensemble_integrator;
+    const nlohmann::json summary = write_ensemble_statistics(
+        data, c->out, default_tolerance ? nlohmann::json(default_ensemble_tolerance_basis)
+                                        : nlohmann::json("chosen by the user (--rtol/--integrator)"));
+    report(c->json, summary, summary_text(summary));
+  });
+}
+
+}  // namespace nvs::cli

@@ -1,0 +1,19 @@
+// Registration of each module's verbs on the top-level app; one function per module.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace nvs::cli {
+
+void add_coarsen1d_commands(CLI::App& app);
+
+// Verbs `nvs coarsen1d ensemble` and `combine` (cli/coarsen1d_ensemble.cpp).
+void add_ensemble_commands(CLI::App& coarsen1d);
+
+// Verb `nvs coarsen1d work-precision` (cli/coarsen1d_work_precision.cpp).
+void add_work_precision_command(CLI::App& coarsen1d);
+
+// Verb `nvs coarsen1d fit-c` (cli/coarsen1d_fit_c.cpp).
+void add_coarsen1d_fit_c_command(CLI::App& coarsen1d);
+
+}  // namespace nvs::cli

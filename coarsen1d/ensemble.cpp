@@ -1,0 +1,248 @@
+#include "ensemble.hpp"
+
+#include "common/atomic_file.hpp"
+#include "common/csv_table.hpp"
+#include "common/error.hpp"
+#include "common/number_format.hpp"
+#include "common/progress.hpp"
+#include "common/thread_pool.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace nvs::coarsen1d {
+
+namespace {
+
+void count_slopes(const Landscape& landscape, double length, std::array<std::uint64_t, slope_bins + 1>& counts) {
+  const double n = static_cast<double>(landscape.size());
+  for (const auto* side : {&landscape.l, &landscape.r}) {
+    for (double slope : *side) {
+      const double s = slope * n / length;
+      const int bin = s < 0.0 ? 0 : static_cast<int>(std::floor(s / slope_bin_width));
+      ++counts[static_cast<std::size_t>(std::min(bin, slope_bins))];
+    }
+  }
+}
+
+nlohmann::json spec_json(const EnsembleSpec& spec) {
+  return {{"runs", spec.runs},
+          {"heaps", spec.initial.heaps},
+          {"seed", spec.seed},
+          {"dist", to_string(spec.initial.distribution)},
+          {"sigma", spec.initial.sigma},
+          {"length", spec.initial.length},
+          {"bc", to_string(spec.params.boundary)},
+          {"C", spec.params.C},
+          {"tan_alpha", spec.params.tan_alpha},
+          {"model", to_string(spec.run.model)},
+          {"integrator", to_string(spec.run.integrator)},
+          {"rtol", spec.run.rtol},
+          {"atol", spec.run.atol},
+          {"bed_height", spec.run.bed_height_fraction},
+          {"fit_range", {spec.fit_min, spec.fit_max}}};
+}
+
+EnsembleSpec spec_from_json(const nlohmann::json& j, const std::string& source) {
+  try {
+    EnsembleSpec spec;
+    spec.runs = j.at("runs").get<int>();
+    spec.initial.heaps = j.at("heaps").get<int>();
+    spec.seed = j.at("seed").get<std::uint64_t>();
+    spec.initial.distribution = parse_distribution(j.at("dist").get<std::string>(), source);
+    spec.initial.sigma = j.at("sigma").get<double>();
+    spec.initial.length = j.at("length").get<double>();
+    spec.params.boundary = parse_boundary(j.at("bc").get<std::string>(), source);
+    spec.params.C = j.at("C").get<double>();
+    spec.params.tan_alpha = j.at("tan_alpha").get<double>();
+    spec.run.model = parse_model(j.at("model").get<std::string>(), source);
+    spec.run.integrator = parse_integrator(j.at("integrator").get<std::string>(), source);
+    spec.run.rtol = j.at("rtol").get<double>();
+    spec.run.atol = j.at("atol").get<double>();
+    spec.run.bed_height_fraction = j.at("bed_height").get<double>();
+    spec.fit_min = j.at("fit_range").at(0).get<int>();
+    spec.fit_max = j.at("fit_range").at(1).get<int>();
+    spec.shard_index = j.at("shard").at(0).get<int>();
+    spec.shard_count = j.at("shard").at(1).get<int>();
+    return spec;
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(source + ": malformed ensemble description: " + e.what());
+  }
+}
+
+}  // namespace
+
+EnsembleData run_ensemble(const EnsembleSpec& spec) {
+  const auto start = std::chrono::steady_clock::now();
+  EnsembleData data;
+  data.spec = spec;
+  std::vector<std::uint64_t> indices;
+  for (auto k = static_cast<std::uint64_t>(spec.shard_index); k < static_cast<std::uint64_t>(spec.runs);
+       k += static_cast<std::uint64_t>(spec.shard_count)) {
+    indices.push_back(k);
+  }
+  data.records.resize(indices.size());
+  const unsigned workers = resolve_thread_count(spec.threads);
+  const std::size_t levels = static_cast<std::size_t>(spec.initial.heaps) + 1;
+  std::vector<SlopeCounts> worker_counts(workers, SlopeCounts(levels));
+  Progress progress("coarsen1d ensemble", indices.size());
+  parallel_for(indices.size(), workers, [&](std::size_t slot, unsigned worker) {
+    const std::uint64_t k = indices[slot];
+    const Landscape initial = realisation_landscape(spec.initial, spec.params.boundary, spec.seed, k);
+    auto& counts = worker_counts[worker];
+    count_slopes(initial, spec.initial.length, counts[initial.size()]);
+    RealisationRecord record;
+    record.index = k;
+    const EventObserver on_event = [&](const MergeEvent& event, const Landscape& after) {
+      if (event.kind != EventKind::merge) return;
+      record.merge_times.push_back(event.time);
+      count_slopes(after, spec.initial.length, counts[after.size()]);
+    };
+    simulate(initial, spec.params, spec.run, {}, on_event);
+    data.records[slot] = std::move(record);
+    progress.advance();
+  });
+  data.slope_counts.assign(levels, {});
+  for (const auto& counts : worker_counts) {
+    for (std::size_t n = 0; n < levels; ++n) {
+      for (std::size_t b = 0; b <= slope_bins; ++b) data.slope_counts[n][b] += counts[n][b];
+    }
+  }
+  data.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return data;
+}
+
+void write_ensemble_raw(const EnsembleData& data, const std::filesystem::path& dir) {
+  const int heaps = data.spec.initial.heaps;
+  std::ostringstream merges;
+  merges << "realisation,merges";
+  for (int k = 1; k < heaps; ++k) merges << ",t_" << k;
+  merges << '\n';
+  for (const auto& record : data.records) {
+    merges << record.index << ',' << record.merge_times.size();
+    for (double t : record.merge_times) merges << ',' << format_double(t);
+    merges << '\n';
+  }
+  write_file_atomically(dir / "merge_times.csv", merges.str());
+  CsvText counts({"N", "bin", "count"});
+  for (std::size_t n = 1; n < data.slope_counts.size(); ++n) {
+    for (std::size_t b = 0; b <= slope_bins; ++b) {
+      counts << static_cast<long long>(n) << static_cast<long long>(b) << static_cast<long long>(data.slope_counts[n][b]);
+      counts.end_row();
+    }
+  }
+  write_file_atomically(dir / "slope_counts.csv", counts.text());
+  nlohmann::json description = spec_json(data.spec);
+  description["shard"] = {data.spec.shard_index, data.spec.shard_count};
+  description["wall_time_s"] = data.wall_time_s;
+  write_json_atomically(dir / "ensemble.json", description);
+}
+
+EnsembleData read_ensemble_raw(const std::filesystem::path& dir) {
+  const auto description_path = dir / "ensemble.json";
+  std::ifstream description_file(description_path);
+  if (!description_file) throw InputError(description_path.string() + ": cannot open (is " + dir.string() + " an ensemble folder?)");
+  nlohmann::json description;
+  try {
+    description = nlohmann::json::parse(description_file);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(description_path.string() + ": not valid JSON: " + e.what());
+  }
+  EnsembleData data;
+  data.spec = spec_from_json(description, description_path.string());
+  data.wall_time_s = description.value("wall_time_s", 0.0);
+
+  const auto merges_path = dir / "merge_times.csv";
+  std::ifstream merges(merges_path);
+  if (!merges) throw InputError(merges_path.string() + ": cannot open");
+  std::string line;
+  std::getline(merges, line);
+  int line_number = 1;
+  while (std::getline(merges, line)) {
+    ++line_number;
+    if (line.empty()) continue;
+    std::vector<std::string> fields;
+    std::stringstream stream(line);
+    for (std::string field; std::getline(stream, field, ',');) fields.push_back(field);
+    auto fail = [&](const std::string& what) {
+      throw InputError(merges_path.string() + ":" + std::to_string(line_number) + ": " + what);
+    };
+    if (fields.size() < 2) fail("expected realisation,merges,...");
+    RealisationRecord record;
+    std::size_t merges_count = 0;
+    if (std::from_chars(fields[0].data(), fields[0].data() + fields[0].size(), record.index).ec != std::errc() ||
+        std::from_chars(fields[1].data(), fields[1].data() + fields[1].size(), merges_count).ec != std::errc() ||
+        fields.size() != merges_count + 2) {
+      fail("malformed record '" + line.substr(0, 60) + "'");
+    }
+    for (std::size_t k = 0; k < merges_count; ++k) {
+      double t = 0.0;
+      const auto& f = fields[k + 2];
+      if (std::from_chars(f.data(), f.data() + f.size(), t).ec != std::errc() || !std::isfinite(t)) {
+        fail("merge time '" + f + "' is not a finite number");
+      }
+      record.merge_times.push_back(t);
+    }
+    data.records.push_back(std::move(record));
+  }
+  const CsvTable counts = read_numeric_csv(dir / "slope_counts.csv", {"N", "bin", "count"});
+  data.slope_counts.assign(static_cast<std::size_t>(data.spec.initial.heaps) + 1, {});
+  for (std::size_t i = 0; i < counts.rows.size(); ++i) {
+    const auto n = static_cast<std::size_t>(counts.rows[i][0]);
+    const auto b = static_cast<std::size_t>(counts.rows[i][1]);
+    if (n >= data.slope_counts.size() || b > slope_bins) {
+      throw InputError((dir / "slope_counts.csv").string() + ":" + std::to_string(counts.line_numbers[i]) +
+                       ": N or bin out of range");
+    }
+    data.slope_counts[n][b] = static_cast<std::uint64_t>(counts.rows[i][2]);
+  }
+  return data;
+}
+
+EnsembleData combine_shards(const std::vector<std::filesystem::path>& dirs) {
+  if (dirs.empty()) throw InputError("combine: no shard folders given");
+  EnsembleData combined;
+  std::set<int> shards_seen;
+  nlohmann::json reference;
+  for (const auto& dir : dirs) {
+    EnsembleData shard = read_ensemble_raw(dir);
+    nlohmann::json description = spec_json(shard.spec);
+    if (reference.is_null()) {
+      reference = description;
+      combined.spec = shard.spec;
+      combined.slope_counts.assign(shard.slope_counts.size(), {});
+    } else if (description != reference) {
+      throw InputError("combine: " + dir.string() + " belongs to a different experiment (" + description.dump() +
+                       " vs " + reference.dump() + ")");
+    }
+    if (shard.spec.shard_count != combined.spec.shard_count) {
+      throw InputError("combine: " + dir.string() + " is shard " + std::to_string(shard.spec.shard_index) + "/" +
+                       std::to_string(shard.spec.shard_count) + ", others are of " +
+                       std::to_string(combined.spec.shard_count));
+    }
+    if (!shards_seen.insert(shard.spec.shard_index).second) {
+      throw InputError("combine: shard " + std::to_string(shard.spec.shard_index) + " given twice (" + dir.string() + ")");
+    }
+    for (auto& record : shard.records) combined.records.push_back(std::move(record));
+    for (std::size_t n = 0; n < shard.slope_counts.size(); ++n) {
+      for (std::size_t b = 0; b <= slope_bins; ++b) combined.slope_counts[n][b] += shard.slope_counts[n][b];
+    }
+    combined.wall_time_s += shard.wall_time_s;
+  }
+  if (static_cast<int>(shards_seen.size()) != combined.spec.shard_count) {
+    throw InputError("combine: have " + std::to_string(shards_seen.size()) + " of " +
+                     std::to_string(combined.spec.shard_count) + " shards");
+  }
+  std::sort(combined.records.begin(), combined.records.end(),
+            [](const RealisationRecord& a, const RealisationRecord& b) { return a.index < b.index; });
+  combined.spec.shard_index = 0;
+  combined.spec.shard_count = 1;
+  return combined;
+}
+
+}  // namespace nvs::coarsen1d

@@ -1,0 +1,196 @@
+// GSL odeiv2 with the explicit Prince-Dormand 8(9) pair (gsl_odeiv2_step_rk8pd) under GSL's
+// standard step-size control, as an independent reference stepper for the work-precision study.
+// GSL has no root finding: after each accepted step that takes a slope through zero, the merge
+// time is located by Brent's method (gsl_root_fsolver_brent) on the step size of a single rk8pd
+// step from the start of that step, on the smallest crossing slope. Output times are hit exactly
+// by limiting the step, so with a trajectory the step sequence differs slightly from a run without.
+#include "integrator.hpp"
+
+#include "common/error.hpp"
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_odeiv2.h>
+#include <gsl/gsl_roots.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <string>
+
+namespace nvs::coarsen1d {
+
+namespace {
+
+constexpr int max_root_iterations = 200;
+constexpr int max_step_halvings = 60;
+// Merge times are located to this relative precision of t (the round-off floor).
+constexpr double root_time_precision = 4.0 * std::numeric_limits<double>::epsilon();
+
+class GslRk8pdIntegrator final : public Integrator {
+ public:
+  explicit GslRk8pdIntegrator(double rtol) : rtol_(rtol) {}
+  ~GslRk8pdIntegrator() override { release(); }
+  GslRk8pdIntegrator(const GslRk8pdIntegrator&) = delete;
+  GslRk8pdIntegrator& operator=(const GslRk8pdIntegrator&) = delete;
+
+  void begin(OdeSystem& system, double t0, const std::vector<double>& y0) override {
+    release();
+    system_ = &system;
+    const std::size_t n = system.size();
+    gsl_system_ = gsl_odeiv2_system{rhs_callback, nullptr, n, this};
+    step_ = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, n);
+    probe_ = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, n);
+    // All components share one absolute tolerance in the slope model.
+    control_ = gsl_odeiv2_control_standard_new(system.absolute_tolerance(0), rtol_, 1.0, 0.0);
+    evolve_ = gsl_odeiv2_evolve_alloc(n);
+    if (!step_ || !probe_ || !control_ || !evolve_) throw SolverError("GSL odeiv2 allocation failed");
+    t_ = t0;
+    y_ = y0;
+    g_.assign(system.root_count(), 0.0);
+    g_before_.assign(system.root_count(), 0.0);
+    h_ = 0.0;
+    ++stats_.segments;
+  }
+
+  AdvanceOutcome advance(double t_stop, std::vector<double>& y) override {
+    const std::size_t n = system_->size();
+    if (h_ == 0.0) h_ = initial_step();
+    while (t_ < t_stop) {
+      std::vector<double> y_before = y_;
+      const double t_before = t_;
+      system_->roots(y_before.data(), g_before_.data());
+      const double t_limit = std::isfinite(t_stop) ? t_stop : std::numeric_limits<double>::max();
+      int status = GSL_SUCCESS;
+      for (int attempt = 0;; ++attempt) {
+        status = gsl_odeiv2_evolve_apply(evolve_, control_, step_, &gsl_system_, &t_, t_limit, &h_, y_.data());
+        if (status == GSL_SUCCESS) break;
+        // A trial stage left the model's domain: evolve_apply restored y and t; shrink the step.
+        if (attempt >= max_step_halvings) {
+          throw SolverError("GSL rk8pd: step rejected " + std::to_string(attempt) + " times at t = " + std::to_string(t_) +
+                            ": " + gsl_strerror(status));
+        }
+        h_ *= 0.5;
+      }
+      ++stats_.steps;
+      system_->roots(y_.data(), g_.data());
+      bool crossed = false;
+      for (std::size_t k = 0; k < g_.size(); ++k) crossed = crossed || (g_before_[k] > 0.0 && g_[k] <= 0.0);
+      if (crossed) {
+        AdvanceOutcome outcome = locate_root(t_before, y_before);
+        y = y_;
+        return outcome;
+      }
+    }
+    y.assign(y_.begin(), y_.begin() + static_cast<std::ptrdiff_t>(n));
+    return AdvanceOutcome{t_, false, {}};
+  }
+
+  SolverStats stats() const override { return stats_; }
+
+ private:
+  static int rhs_callback(double, const double y[], double dydt[], void* params) {
+    auto* self = static_cast<GslRk8pdIntegrator*>(params);
+    ++self->stats_.rhs_evals;
+    return self->system_->rhs(y, dydt) == 0 ? GSL_SUCCESS : GSL_FAILURE;
+  }
+
+  // A first step from the size of the derivative, as in Hairer-Norsett-Wanner's starting rule.
+  double initial_step() {
+    std::vector<double> dydt(system_->size());
+    if (system_->rhs(y_.data(), dydt.data()) != 0) throw SolverError("GSL rk8pd: initial state outside the model's domain");
+    ++stats_.rhs_evals;
+    double d0 = 0.0, d1 = 0.0;
+    for (std::size_t i = 0; i < y_.size(); ++i) {
+      const double scale = system_->absolute_tolerance(i) + rtol_ * std::abs(y_[i]);
+      d0 = std::max(d0, std::abs(y_[i]) / scale);
+      d1 = std::max(d1, std::abs(dydt[i]) / scale);
+    }
+    return (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
+  }
+
+  struct ProbeContext {
+    GslRk8pdIntegrator* self;
+    double t0;
+    const std::vector<double>* y0;
+    std::vector<double> y_trial;
+    std::vector<double> error;
+    std::vector<double> g;
+  };
+
+  // Smallest root function after one rk8pd step of size h from the start of the crossing step.
+  static double probe(double h, void* params) {
+    auto* c = static_cast<ProbeContext*>(params);
+    auto* self = c->self;
+    c->y_trial = *c->y0;
+    gsl_odeiv2_step_reset(self->probe_);
+    const int status = gsl_odeiv2_step_apply(self->probe_, c->t0, h, c->y_trial.data(), c->error.data(), nullptr,
+                                             nullptr, &self->gsl_system_);
+    if (status != GSL_SUCCESS) return -std::numeric_limits<double>::infinity();
+    self->system_->roots(c->y_trial.data(), c->g.data());
+    double smallest = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < c->g.size(); ++k) {
+      if (self->g_before_[k] > 0.0) smallest = std::min(smallest, c->g[k]);
+    }
+    return smallest;
+  }
+
+  AdvanceOutcome locate_root(double t_before, const std::vector<double>& y_before) {
+    const std::size_t n = system_->size();
+    ProbeContext context{this, t_before, &y_before, std::vector<double>(n), std::vector<double>(n),
+                         std::vector<double>(system_->root_count())};
+    gsl_function function{probe, &context};
+    double lo = 0.0;
+    double hi = t_ - t_before;
+    gsl_root_fsolver* solver = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+    if (!solver) throw SolverError("GSL root solver allocation failed");
+    if (probe(hi, &context) <= 0.0 && probe(lo, &context) > 0.0 && gsl_root_fsolver_set(solver, &function, lo, hi) == GSL_SUCCESS) {
+      for (int iteration = 0; iteration < max_root_iterations; ++iteration) {
+        if (gsl_root_fsolver_iterate(solver) != GSL_SUCCESS) break;
+        lo = gsl_root_fsolver_x_lower(solver);
+        hi = gsl_root_fsolver_x_upper(solver);
+        if (gsl_root_test_interval(lo, hi, 0.0, root_time_precision) == GSL_SUCCESS) break;
+      }
+    }
+    gsl_root_fsolver_free(solver);
+    // Report the upper end of the bracket, where the crossing slope is not positive.
+    probe(hi, &context);
+    y_ = context.y_trial;
+    t_ = t_before + hi;
+    AdvanceOutcome outcome{t_, true, {}};
+    system_->roots(y_.data(), g_.data());
+    for (std::size_t k = 0; k < g_.size(); ++k) {
+      if (g_before_[k] > 0.0 && g_[k] <= 0.0) outcome.roots_found.push_back(static_cast<int>(k));
+    }
+    return outcome;
+  }
+
+  void release() {
+    if (evolve_) gsl_odeiv2_evolve_free(evolve_);
+    if (control_) gsl_odeiv2_control_free(control_);
+    if (step_) gsl_odeiv2_step_free(step_);
+    if (probe_) gsl_odeiv2_step_free(probe_);
+    evolve_ = nullptr;
+    control_ = nullptr;
+    step_ = nullptr;
+    probe_ = nullptr;
+  }
+
+  double rtol_;
+  OdeSystem* system_ = nullptr;
+  gsl_odeiv2_system gsl_system_{};
+  gsl_odeiv2_step* step_ = nullptr;
+  gsl_odeiv2_step* probe_ = nullptr;
+  gsl_odeiv2_control* control_ = nullptr;
+  gsl_odeiv2_evolve* evolve_ = nullptr;
+  double t_ = 0.0;
+  double h_ = 0.0;
+  std::vector<double> y_, g_, g_before_;
+  SolverStats stats_;
+};
+
+}  // namespace
+
+std::unique_ptr<Integrator> make_gsl_integrator(double rtol) { return std::make_unique<GslRk8pdIntegrator>(rtol); }
+
+}  // namespace nvs::coarsen1d

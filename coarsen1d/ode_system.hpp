@@ -1,0 +1,40 @@
+// The narrow interface between a coarsening model and the ODE integrators: a right-hand side, one
+// root function per slope (root 2i is l_i, root 2i+1 is r_i; a slope reaching zero from above is
+// a merge or wall event) and, optionally, the entries of a band Jacobian.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+namespace nvs::coarsen1d {
+
+struct JacobianEntry {
+  int row;
+  int col;
+  double value;
+};
+
+class OdeSystem {
+ public:
+  virtual ~OdeSystem() = default;
+  virtual std::size_t size() const = 0;
+  // Returns 0 on success, 1 when y is outside the model's domain (a slope sum not positive), which
+  // the integrators treat as a recoverable failure and retry with a smaller step.
+  virtual int rhs(const double* y, double* ydot) = 0;
+  virtual std::size_t root_count() const = 0;
+  // Inactive roots (a wall heap's fixed outer slope) are reported as +1.
+  virtual void roots(const double* y, double* g) = 0;
+  // Band Jacobian entries d ydot_row / d y_col within the stated bandwidths; false if the model
+  // has no analytic Jacobian (the integrator then uses difference quotients).
+  virtual bool band_jacobian(const double* y, std::vector<JacobianEntry>& entries) = 0;
+  virtual int upper_bandwidth() const = 0;
+  virtual int lower_bandwidth() const = 0;
+  // Absolute tolerance for component i.
+  virtual double absolute_tolerance(std::size_t i) const = 0;
+
+  // Time for the first slope to reach zero at its present rate (or, if none is shrinking, for the
+  // fastest component to change by its own size): the scale of the interval's first step.
+  virtual double time_scale(const double* y) = 0;
+};
+
+}  // namespace nvs::coarsen1d

@@ -1,0 +1,148 @@
+// Run driver for one realisation (SPEC.md section 4): integrate a merge interval until a slope
+// reaches zero (an integrator root), apply the events found at that instant one at a time, left to
+// right (state index order), each reported with the indices of the heaps present just before it,
+// then apply any further slope that is not positive at the same instant, and start the next
+// interval. The run ends when one heap is left on the ring, when the state is an exact fixed point
+// (every slope derivative exactly zero: equal slopes, wall heaps facing each other, C = 0), or at
+// t_end.
+#include "simulate.hpp"
+
+#include "common/error.hpp"
+#include "model_state.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace nvs::coarsen1d {
+
+std::string to_string(Model model) { return model == Model::slopes ? "slopes" : "area"; }
+
+Model parse_model(const std::string& text, const std::string& source) {
+  if (text == "slopes") return Model::slopes;
+  if (text == "area") return Model::area;
+  throw InputError(source + ": unknown model '" + text + "' (expected slopes or area)");
+}
+
+std::string to_string(Side side) { return side == Side::left ? "left" : "right"; }
+std::string to_string(EventKind kind) { return kind == EventKind::merge ? "merge" : "wall"; }
+
+namespace {
+
+// True when nothing can change any more: every component's derivative is exactly zero.
+bool is_stationary(ModelState& state) {
+  OdeSystem& system = state.system();
+  const std::vector<double> y = state.state_vector();
+  std::vector<double> ydot(system.size());
+  if (system.rhs(y.data(), ydot.data()) != 0) throw SolverError("initial state of a merge interval is outside the model's domain");
+  return std::all_of(ydot.begin(), ydot.end(), [](double v) { return v == 0.0; });
+}
+
+double slope_of(const Landscape& landscape, std::size_t heap, Side side) {
+  return side == Side::left ? landscape.l[heap] : landscape.r[heap];
+}
+
+// Applies every active slope that is not positive, left to right, until none is left.
+void apply_pending_events(ModelState& state, double t, const ModelParams& params, std::vector<MergeEvent>& events,
+                          const std::vector<int>& reported_roots, const EventObserver& on_event) {
+  // The roots the integrator reported come first, in state index order, tracked by heap identity
+  // through the earlier merges of the same instant.
+  std::vector<std::pair<int, Side>> queue;
+  const Snapshot before = state.snapshot(t);
+  for (int k : reported_roots) queue.emplace_back(before.ids[static_cast<std::size_t>(k / 2)], k % 2 == 0 ? Side::left : Side::right);
+  auto apply = [&](std::size_t heap, Side side) {
+    MergeEvent event;
+    event.time = t;
+    event.n_before = static_cast<int>(state.landscape().size());
+    event.heap = static_cast<int>(heap);
+    event.side = side;
+    event.kind = state.apply_event(heap, side);
+    events.push_back(event);
+    if (on_event) on_event(event, state.landscape());
+  };
+  for (const auto& [id, side] : queue) {
+    const Snapshot now = state.snapshot(t);
+    const auto it = std::find(now.ids.begin(), now.ids.end(), id);
+    if (it == now.ids.end()) continue;
+    const auto heap = static_cast<std::size_t>(it - now.ids.begin());
+    if (!slope_is_active(state.landscape(), heap, side) || slope_of(state.landscape(), heap, side) > 0.0) continue;
+    if (params.boundary == Boundary::periodic && state.landscape().size() == 1) return;
+    apply(heap, side);
+  }
+  for (bool again = true; again;) {
+    again = false;
+    const Landscape& landscape = state.landscape();
+    if (params.boundary == Boundary::periodic && landscape.size() == 1) return;
+    for (std::size_t heap = 0; heap < landscape.size() && !again; ++heap) {
+      for (Side side : {Side::left, Side::right}) {
+        if (slope_is_active(landscape, heap, side) && slope_of(landscape, heap, side) <= 0.0) {
+          apply(heap, side);
+          again = true;
+          break;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
+RunResult simulate(const Landscape& initial, const ModelParams& params, const RunOptions& options,
+                   const TrajectoryRequest& trajectory, const EventObserver& on_event) {
+  const auto start = std::chrono::steady_clock::now();
+  validate_landscape(initial, params.boundary, "initial landscape");
+  const double mean_slope = initial.total_length() / (2.0 * static_cast<double>(initial.size()));
+  constexpr double default_atol_fraction = 1e-3;
+  const double atol = options.atol > 0.0 ? options.atol : options.rtol * default_atol_fraction * mean_slope;
+  std::unique_ptr<ModelState> state =
+      options.model == Model::slopes ? make_slope_model_state(initial, params, atol)
+                                     : make_area_model_state(initial, params, atol, options.bed_height_fraction);
+  auto integrator = make_integrator(options.integrator, options.rtol);
+
+  RunResult result;
+  const bool tracing = trajectory.every > 0.0 && trajectory.observer;
+  double t = 0.0;
+  double next_output = 0.0;
+  auto emit_until = [&](double t_limit) {
+    while (tracing && next_output <= t_limit && next_output <= options.t_end) {
+      trajectory.observer(state->snapshot(next_output));
+      next_output += trajectory.every;
+    }
+  };
+  std::vector<double> y;
+  for (;;) {
+    const bool ring_done = params.boundary == Boundary::periodic && state->landscape().size() == 1;
+    if (ring_done || is_stationary(*state)) {
+      if (std::isfinite(options.t_end)) {
+        emit_until(options.t_end);
+        t = std::max(t, options.t_end);
+      } else {
+        emit_until(t);
+      }
+      break;
+    }
+    integrator->begin(state->system(), t, state->state_vector());
+    AdvanceOutcome outcome;
+    for (;;) {
+      const double t_stop = tracing ? std::min(next_output, options.t_end) : options.t_end;
+      outcome = integrator->advance(t_stop, y);
+      state->load(y);
+      t = outcome.t;
+      if (outcome.root) break;
+      if (tracing && t == next_output) {
+        trajectory.observer(state->snapshot(t));
+        next_output += trajectory.every;
+      }
+      if (t >= options.t_end) break;
+    }
+    if (!outcome.root) break;
+    apply_pending_events(*state, t, params, result.events, outcome.roots_found, on_event);
+  }
+  result.final_state = state->landscape();
+  result.t_final = t;
+  result.stats = integrator->stats();
+  result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace nvs::coarsen1d

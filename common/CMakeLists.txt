@@ -1,0 +1,9 @@
+add_library(nvs_common
+  atomic_file.cpp csv_table.cpp number_format.cpp power_law_fit.cpp progress.cpp
+  random_streams.cpp statistics.cpp thread_pool.cpp figures.cpp)
+add_library(nvs::common ALIAS nvs_common)
+target_include_directories(nvs_common PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(nvs_common PUBLIC nlohmann_json::nlohmann_json Threads::Threads PRIVATE GSL::gsl nvs_warnings)
+target_compile_definitions(nvs_common PRIVATE
+  NVS_FIGURE_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts/figures"
+  NVS_GNUPLOT="${NVS_GNUPLOT}")

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Installs, from Debian 12's packages, exactly what the nvs build, tests and figures need.
+# A no-op when everything is present: it asks apt only for the packages that are missing.
+set -euo pipefail
+
+packages=(
+  build-essential cmake
+  libsundials-dev     # CVODE, ARKODE, IDA: stiff/non-stiff ODEs with root finding
+  libgsl-dev          # reference ODE stepper, quadrature, fits, Levin u-transform
+  libcgal-dev         # Apollonius graph for the 2D cone model
+  libeigen3-dev       # linear algebra
+  catch2              # tests
+  libcli11-dev        # command-line parsing
+  nlohmann-json3-dev  # JSON output
+  libtomlplusplus-dev # scene files
+  gnuplot-nox         # figures (PNG via pngcairo, SVG)
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present" >&2
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}" >&2
+sudo_cmd=()
+[ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -q
+"${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"

@@ -1,0 +1,272 @@
+// The `nvs coarsen1d` command line (issue 2, "Command-line contract"; SPEC.md section 3), run as a
+// separate process (NVS_BINARY) on files in a fresh temporary folder:
+// (1) bad input: missing --init file, wrong header, negative / zero / NaN slope length, unknown
+//     integrator, --heaps 0, --runs 0, malformed --fit-range, unknown option, and a ring --init file
+//     whose sums of l and r differ: exit status 2 and a stderr message naming the offending file and
+//     line, or option and value (and, for the ring, both sums);
+// (2) `nvs --help` and `nvs coarsen1d --help` exit 0 and name the module and its verbs;
+// (3) `run --json` has the contract keys, and its events equal those of nvs::coarsen1d::simulate on
+//     the same input (same doubles: both sides print round-trip decimals); `--events` writes the
+//     header time,n_before,heap,side,kind and one row per JSON event;
+// (4) `ensemble --runs 40 --heaps 30 --seed 7` with 1 thread, with 2 threads, and as shards 0/2 and
+//     1/2 joined by `combine`: byte-identical tau_N.csv and merge_times.csv; summary.json has the
+//     contract keys and equals what --json prints; combine refuses a missing and a repeated shard.
+// Figures are switched off (NVS_FIGURE_SCRIPTS points at a folder without scripts) to keep this fast.
+#include "coarsen1d/simulate.hpp"
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace nvs::coarsen1d;
+
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::string quoted(const fs::path& path) { return "'" + path.string() + "'"; }
+
+struct Outcome {
+  int status = -1;
+  std::string out, err;
+};
+
+// A fresh folder under the system temp dir, removed at scope exit, in which `nvs` is run.
+struct Sandbox {
+  fs::path dir;
+  int calls = 0;
+  Sandbox() {
+    std::random_device device;
+    dir = fs::temp_directory_path() / ("nvs-cli-" + std::to_string(device()) + "-" + std::to_string(device()));
+    fs::create_directories(dir / "no-figures");
+  }
+  ~Sandbox() { fs::remove_all(dir); }
+  Sandbox(const Sandbox&) = delete;
+  Sandbox& operator=(const Sandbox&) = delete;
+
+  fs::path write(const std::string& name, const std::string& text) const {
+    std::ofstream(dir / name) << text;
+    return dir / name;
+  }
+
+  // Runs `nvs ARGS`, capturing stdout and stderr in files.
+  Outcome nvs(const std::string& args) {
+    const std::string tag = std::to_string(++calls);
+    const fs::path out = dir / ("stdout-" + tag), err = dir / ("stderr-" + tag);
+    const std::string command = "NVS_FIGURE_SCRIPTS=" + quoted(dir / "no-figures") + " " + quoted(NVS_BINARY) + " " +
+                                args + " >" + quoted(out) + " 2>" + quoted(err);
+    const int raw = std::system(command.c_str());
+    Outcome outcome;
+    outcome.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    outcome.out = read_text(out);
+    outcome.err = read_text(err);
+    return outcome;
+  }
+};
+
+// Exit status 2 and every one of `names` in the message on stderr.
+void require_input_error(const Outcome& outcome, const std::vector<std::string>& names) {
+  INFO("stderr: " << outcome.err);
+  REQUIRE(outcome.status == 2);
+  for (const auto& name : names) {
+    INFO("expected in the message: " << name);
+    CHECK(outcome.err.find(name) != std::string::npos);
+  }
+}
+
+std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    std::vector<std::string> fields;
+    std::istringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) fields.push_back(cell);
+    rows.push_back(fields);
+  }
+  return rows;
+}
+
+}  // namespace
+
+TEST_CASE("coarsen1d CLI: bad input exits 2 and names the value", "[coarsen1d][cli]") {
+  Sandbox box;
+  const std::string good_init = quoted(box.write("good.csv", "l,r\n0.25,0.25\n0.25,0.25\n"));
+  const std::string ensemble = "coarsen1d ensemble --heaps 10 --seed 1 --out " + quoted(box.dir / "ensemble");
+
+  SECTION("missing --init file") {
+    require_input_error(box.nvs("coarsen1d run --init " + quoted(box.dir / "absent.csv")), {"absent.csv"});
+  }
+  SECTION("header wrong") {
+    const fs::path file = box.write("header.csv", "a,b\n0.5,0.5\n");
+    require_input_error(box.nvs("coarsen1d run --init " + quoted(file)), {file.string() + ":1", "a,b"});
+  }
+  SECTION("negative length") {
+    const fs::path file = box.write("negative.csv", "l,r\n0.3,0.2\n-0.1,0.2\n");
+    require_input_error(box.nvs("coarsen1d run --bc walls --init " + quoted(file)), {file.string() + ":3", "-0.1"});
+  }
+  SECTION("zero length") {
+    const fs::path file = box.write("zero.csv", "l,r\n0.5,0.25\n0.25,0\n");
+    require_input_error(box.nvs("coarsen1d run --bc walls --init " + quoted(file)), {file.string() + ":3", "r = 0"});
+  }
+  SECTION("NaN length") {
+    const fs::path file = box.write("nan.csv", "l,r\n0.5,0.5\nnan,0.5\n");
+    require_input_error(box.nvs("coarsen1d run --bc walls --init " + quoted(file)), {file.string() + ":3", "nan"});
+  }
+  SECTION("unknown integrator") {
+    require_input_error(box.nvs("coarsen1d run --init " + good_init + " --integrator foo"), {"--integrator", "foo"});
+  }
+  SECTION("N0 < 1") {
+    require_input_error(box.nvs("coarsen1d run --heaps 0 --seed 1"), {"--heaps", "0"});
+    require_input_error(box.nvs("coarsen1d ensemble --runs 5 --heaps 0 --seed 1 --out " + quoted(box.dir / "e0")),
+                        {"--heaps", "0"});
+  }
+  SECTION("runs < 1") {
+    require_input_error(box.nvs(ensemble + " --runs 0"), {"--runs", "0"});
+  }
+  SECTION("malformed fit range") {
+    require_input_error(box.nvs(ensemble + " --runs 5 --fit-range 3-50"), {"--fit-range", "3-50"});
+    require_input_error(box.nvs(ensemble + " --runs 5 --fit-range 50:3"), {"--fit-range", "50:3"});
+  }
+  SECTION("unknown option") {
+    require_input_error(box.nvs("coarsen1d run --init " + good_init + " --bogus 1"), {"--bogus"});
+  }
+  SECTION("ring --init file whose sums of l and r differ") {
+    const fs::path file = box.write("open.csv", "l,r\n0.375,0.0625\n0.25,0.25\n");
+    require_input_error(box.nvs("coarsen1d run --init " + quoted(file)), {file.string(), "0.625", "0.3125"});
+  }
+}
+
+TEST_CASE("coarsen1d CLI: --help names the module and its verbs", "[coarsen1d][cli]") {
+  Sandbox box;
+  const Outcome top = box.nvs("--help");
+  REQUIRE(top.status == 0);
+  CHECK((top.out + top.err).find("coarsen1d") != std::string::npos);
+  const Outcome module = box.nvs("coarsen1d --help");
+  REQUIRE(module.status == 0);
+  for (const std::string verb : {"run", "ensemble", "combine", "fit-c", "work-precision"}) {
+    INFO("verb " << verb);
+    CHECK((module.out + module.err).find(verb) != std::string::npos);
+  }
+}
+
+TEST_CASE("coarsen1d CLI: run --json and --events follow the contract and match the library", "[coarsen1d][cli]") {
+  Sandbox box;
+  struct Case {
+    std::string bc;
+    Landscape landscape;
+  };
+  Landscape ring, walls;
+  ring.l = {0.125, 0.0625, 0.1875, 0.125};
+  ring.r = {0.0625, 0.25, 0.125, 0.0625};
+  walls.l = {0.3, 0.15};
+  walls.r = {0.1, 0.45};
+  for (const Case& c : {Case{"periodic", ring}, Case{"walls", walls}}) DYNAMIC_SECTION(c.bc) {
+    std::string init = "l,r\n";
+    for (std::size_t i = 0; i < c.landscape.size(); ++i) {
+      init += std::to_string(c.landscape.l[i]) + "," + std::to_string(c.landscape.r[i]) + "\n";
+    }
+    const fs::path init_file = box.write("init.csv", init), events_file = box.dir / "events.csv";
+    const Outcome outcome = box.nvs("coarsen1d run --bc " + c.bc + " --init " + quoted(init_file) + " --events " +
+                                    quoted(events_file) + " --json");
+    INFO("stderr: " << outcome.err);
+    REQUIRE(outcome.status == 0);
+    const nlohmann::json result = nlohmann::json::parse(outcome.out);
+    REQUIRE(result.at("wall_time_s").is_number());
+    REQUIRE(result.at("steps").is_number_integer());
+    REQUIRE(result.at("rhs_evals").is_number_integer());
+    REQUIRE(result.at("final").at("l").is_array());
+    REQUIRE(result.at("final").at("r").is_array());
+
+    ModelParams params;
+    params.boundary = c.bc == "walls" ? Boundary::walls : Boundary::periodic;
+    const RunResult expected = simulate(c.landscape, params, RunOptions{});
+    const nlohmann::json& events = result.at("events");
+    REQUIRE(events.size() == expected.events.size());
+    REQUIRE(!events.empty());
+    for (std::size_t k = 0; k < events.size(); ++k) {
+      const MergeEvent& e = expected.events[k];
+      CHECK(events[k].at("time").get<double>() == e.time);
+      CHECK(events[k].at("n_before").get<int>() == e.n_before);
+      CHECK(events[k].at("heap").get<int>() == e.heap);
+      CHECK(events[k].at("side").get<std::string>() == to_string(e.side));
+      CHECK(events[k].at("kind").get<std::string>() == to_string(e.kind));
+    }
+    CHECK(result["final"]["l"].get<std::vector<double>>() == expected.final_state.l);
+    CHECK(result["final"]["r"].get<std::vector<double>>() == expected.final_state.r);
+
+    const auto rows = csv_rows(read_text(events_file));
+    REQUIRE(rows.size() == events.size() + 1);
+    REQUIRE(rows[0] == std::vector<std::string>{"time", "n_before", "heap", "side", "kind"});
+    for (std::size_t k = 0; k < events.size(); ++k) {
+      const auto& row = rows[k + 1];
+      REQUIRE(row.size() == 5);
+      CHECK(std::stod(row[0]) == events[k]["time"].get<double>());
+      CHECK(std::stoi(row[1]) == events[k]["n_before"].get<int>());
+      CHECK(std::stoi(row[2]) == events[k]["heap"].get<int>());
+      CHECK(row[3] == events[k]["side"].get<std::string>());
+      CHECK(row[4] == events[k]["kind"].get<std::string>());
+    }
+  }
+}
+
+TEST_CASE("coarsen1d CLI: ensemble is identical for any thread count and shard split", "[coarsen1d][cli]") {
+  Sandbox box;
+  const std::string base = "coarsen1d ensemble --runs 40 --heaps 30 --seed 7 --fit-range 3:20 ";
+  const fs::path one = box.dir / "threads1", two = box.dir / "threads2", shard0 = box.dir / "shard0",
+                 shard1 = box.dir / "shard1", combined = box.dir / "combined";
+  const Outcome single = box.nvs(base + "--threads 1 --json --out " + quoted(one));
+  INFO("stderr: " << single.err);
+  REQUIRE(single.status == 0);
+  REQUIRE(box.nvs(base + "--threads 2 --out " + quoted(two)).status == 0);
+  REQUIRE(box.nvs(base + "--threads 2 --shard 0/2 --out " + quoted(shard0)).status == 0);
+  REQUIRE(box.nvs(base + "--threads 1 --shard 1/2 --out " + quoted(shard1)).status == 0);
+  REQUIRE(box.nvs("coarsen1d combine " + quoted(shard0) + " " + quoted(shard1) + " --out " + quoted(combined)).status ==
+          0);
+
+  for (const std::string table : {"tau_N.csv", "merge_times.csv"}) {
+    INFO(table);
+    const std::string reference = read_text(one / table);
+    REQUIRE(!reference.empty());
+    CHECK(read_text(two / table) == reference);
+    CHECK(read_text(combined / table) == reference);
+  }
+
+  const nlohmann::json summary = nlohmann::json::parse(read_text(one / "summary.json"));
+  CHECK(nlohmann::json::parse(single.out) == summary);
+  REQUIRE(summary.at("exponent").is_number());
+  const auto ci = summary.at("exponent_ci95").get<std::vector<double>>();
+  REQUIRE(ci.size() == 2);
+  CHECK(ci[0] <= summary["exponent"].get<double>());
+  CHECK(summary["exponent"].get<double>() <= ci[1]);
+  CHECK(summary.at("fit_range") == nlohmann::json::array({3, 20}));
+  CHECK(summary.at("runs") == 40);
+  CHECK(summary.at("heaps") == 30);
+  CHECK(summary.at("seed") == 7);
+  CHECK(summary.at("wall_time_s").is_number());
+  REQUIRE(summary.at("ks_exponential").is_object());
+  CHECK(summary["ks_exponential"].contains("3"));
+
+  SECTION("combine refuses a missing shard") {
+    require_input_error(box.nvs("coarsen1d combine " + quoted(shard0) + " --out " + quoted(box.dir / "partial")),
+                        {"1 of 2"});
+  }
+  SECTION("combine refuses a shard given twice") {
+    require_input_error(box.nvs("coarsen1d combine " + quoted(shard0) + " " + quoted(shard0) + " " + quoted(shard1) +
+                                " --out " + quoted(box.dir / "twice")),
+                        {"shard 0", shard0.string()});
+  }
+}
