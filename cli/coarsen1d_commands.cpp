@@ -76,7 +76,7 @@ void add_run(CLI::App& group) {
   verb->add_flag("--json", o->json, "print the result as one JSON object");
   verb->callback([o] {
     ModelParams params = model_params(o->model, true);
-    RunOptions options = run_options(o->model, 1e-8, IntegratorKind::cvode_bdf);
+    RunOptions options = run_options(o->model, 1e-8, IntegratorKind::dopri5);
     if (!(o->t_end > 0.0)) throw InputError("--t-end = " + format_double(o->t_end) + ": must be positive");
     options.t_end = o->t_end;
     Landscape initial;

@@ -148,6 +148,8 @@ class AreaSystem final : public OdeSystem {
   int lower_bandwidth() const override { return static_cast<int>(size()) - 1; }
   double absolute_tolerance(std::size_t) const override { return atol_; }
 
+  int root_component(std::size_t) const override { return -1; }
+
   double time_scale(const double* y) override {
     std::vector<double> ydot(size());
     if (rhs(y, ydot.data()) != 0) return 1.0;
@@ -247,6 +249,8 @@ class AreaModelState final : public ModelState {
     rebuild();
     return kind;
   }
+
+  const std::vector<int>& ids() const override { return records_.ids; }
 
   Snapshot snapshot(double t) const override {
     Snapshot s;

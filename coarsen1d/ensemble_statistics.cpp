@@ -101,22 +101,39 @@ nlohmann::json write_ensemble_statistics(const EnsembleData& data, const std::fi
     }
     // Bootstrap over realisations: resample whole realisations (their tau_N are correlated), refit.
     const std::size_t count = data.records.size();
+    const std::size_t levels = static_cast<std::size_t>(range.hi - range.lo + 1);
+    std::vector<double> table(count * levels, NAN);  // lifetime of state range.lo + j in realisation r
+    for (std::size_t r = 0; r < count; ++r) {
+      const auto& times = data.records[r].merge_times;
+      for (std::size_t k = 0; k < times.size(); ++k) {
+        const int n = spec.initial.heaps - static_cast<int>(k);
+        if (n >= range.lo && n <= range.hi) {
+          table[r * levels + static_cast<std::size_t>(n - range.lo)] = times[k] - (k > 0 ? times[k - 1] : 0.0);
+        }
+      }
+    }
     const auto interval = bootstrap_interval(
         count, bootstrap_resamples, fit_confidence, spec.seed ^ bootstrap_stream_salt,
         [&](std::span<const std::size_t> picks) {
-          std::vector<std::vector<double>> resampled(lifetimes.size());
+          std::vector<double> sum(levels, 0.0), squares(levels, 0.0), seen(levels, 0.0);
           for (std::size_t pick : picks) {
-            const auto& times = data.records[pick].merge_times;
-            double previous = 0.0;
-            for (std::size_t k = 0; k < times.size(); ++k) {
-              const std::size_t n = static_cast<std::size_t>(spec.initial.heaps) - k;
-              if (static_cast<int>(n) >= range.lo && static_cast<int>(n) <= range.hi) {
-                resampled[n].push_back(times[k] - previous);
-              }
-              previous = times[k];
+            const double* row = &table[pick * levels];
+            for (std::size_t j = 0; j < levels; ++j) {
+              if (std::isnan(row[j])) continue;
+              sum[j] += row[j];
+              squares[j] += row[j] * row[j];
+              seen[j] += 1.0;
             }
           }
-          const auto refit = fit_tau(tau_table(resampled), range);
+          std::vector<TauRow> rows_resampled;
+          for (std::size_t j = 0; j < levels; ++j) {
+            if (seen[j] < 2.0) continue;
+            const double mean = sum[j] / seen[j];
+            const double variance = std::max(0.0, (squares[j] - seen[j] * mean * mean) / (seen[j] - 1.0));
+            rows_resampled.push_back({range.lo + static_cast<int>(j), mean, std::sqrt(variance / seen[j]),
+                                      static_cast<std::size_t>(seen[j])});
+          }
+          const auto refit = fit_tau(rows_resampled, range);
           return refit ? refit->exponent : NAN;
         });
     summary["exponent"] = fit->exponent;

@@ -2,7 +2,8 @@
 // study compares them on equal terms: SUNDIALS CVODE (BDF with the analytic band Jacobian, or
 // Adams-Moulton with functional iteration), SUNDIALS ARKODE (explicit Dormand-Prince 5(4)) and GSL
 // odeiv2 (Prince-Dormand 8(9), with merge times located by Brent's method on the step size, since
-// GSL has no root finding of its own).
+// GSL has no root finding of its own), and the project's own Dormand-Prince 5(4) specialised for
+// many short merge intervals (integrator_dopri5.cpp).
 #pragma once
 
 #include "coarsen1d/ode_system.hpp"
@@ -13,7 +14,7 @@
 
 namespace nvs::coarsen1d {
 
-enum class IntegratorKind { cvode_bdf, cvode_adams, arkode_erk, gsl_rk8pd };
+enum class IntegratorKind { cvode_bdf, cvode_adams, arkode_erk, gsl_rk8pd, dopri5 };
 
 std::string to_string(IntegratorKind kind);
 IntegratorKind parse_integrator(const std::string& text, const std::string& source);

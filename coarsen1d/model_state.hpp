@@ -25,6 +25,8 @@ class ModelState {
   // Applies the merge rule to slope `side` of heap `heap` and prepares the next interval's system.
   virtual EventKind apply_event(std::size_t heap, Side side) = 0;
   virtual Snapshot snapshot(double t) const = 0;
+  // Stable ids of the heaps present, left to right.
+  virtual const std::vector<int>& ids() const = 0;
 };
 
 std::unique_ptr<ModelState> make_slope_model_state(const Landscape& initial, const ModelParams& params, double atol);

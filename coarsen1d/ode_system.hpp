@@ -35,6 +35,9 @@ class OdeSystem {
   // Time for the first slope to reach zero at its present rate (or, if none is shrinking, for the
   // fastest component to change by its own size): the scale of the interval's first step.
   virtual double time_scale(const double* y) = 0;
+
+  // The state component that root k is equal to, or -1 if root k is a function of the whole state.
+  virtual int root_component(std::size_t k) const = 0;
 };
 
 }  // namespace nvs::coarsen1d

@@ -48,8 +48,7 @@ void apply_pending_events(ModelState& state, double t, const ModelParams& params
   // The roots the integrator reported come first, in state index order, tracked by heap identity
   // through the earlier merges of the same instant.
   std::vector<std::pair<int, Side>> queue;
-  const Snapshot before = state.snapshot(t);
-  for (int k : reported_roots) queue.emplace_back(before.ids[static_cast<std::size_t>(k / 2)], k % 2 == 0 ? Side::left : Side::right);
+  for (int k : reported_roots) queue.emplace_back(state.ids()[static_cast<std::size_t>(k / 2)], k % 2 == 0 ? Side::left : Side::right);
   auto apply = [&](std::size_t heap, Side side) {
     MergeEvent event;
     event.time = t;
@@ -61,10 +60,10 @@ void apply_pending_events(ModelState& state, double t, const ModelParams& params
     if (on_event) on_event(event, state.landscape());
   };
   for (const auto& [id, side] : queue) {
-    const Snapshot now = state.snapshot(t);
-    const auto it = std::find(now.ids.begin(), now.ids.end(), id);
-    if (it == now.ids.end()) continue;
-    const auto heap = static_cast<std::size_t>(it - now.ids.begin());
+    const auto& ids = state.ids();
+    const auto it = std::find(ids.begin(), ids.end(), id);
+    if (it == ids.end()) continue;
+    const auto heap = static_cast<std::size_t>(it - ids.begin());
     if (!slope_is_active(state.landscape(), heap, side) || slope_of(state.landscape(), heap, side) > 0.0) continue;
     if (params.boundary == Boundary::periodic && state.landscape().size() == 1) return;
     apply(heap, side);
@@ -91,9 +90,16 @@ RunResult simulate(const Landscape& initial, const ModelParams& params, const Ru
                    const TrajectoryRequest& trajectory, const EventObserver& on_event) {
   const auto start = std::chrono::steady_clock::now();
   validate_landscape(initial, params.boundary, "initial landscape");
+  // Default absolute tolerance: rtol times a thousandth of the shortest initial slope (or of the
+  // mean slope if that is shorter), so that merge times of slopes far below the mean stay accurate.
   const double mean_slope = initial.total_length() / (2.0 * static_cast<double>(initial.size()));
+  double shortest_slope = mean_slope;
+  for (std::size_t i = 0; i < initial.size(); ++i) {
+    if (initial.l[i] > 0.0) shortest_slope = std::min(shortest_slope, initial.l[i]);
+    if (initial.r[i] > 0.0) shortest_slope = std::min(shortest_slope, initial.r[i]);
+  }
   constexpr double default_atol_fraction = 1e-3;
-  const double atol = options.atol > 0.0 ? options.atol : options.rtol * default_atol_fraction * mean_slope;
+  const double atol = options.atol > 0.0 ? options.atol : options.rtol * default_atol_fraction * shortest_slope;
   std::unique_ptr<ModelState> state =
       options.model == Model::slopes ? make_slope_model_state(initial, params, atol)
                                      : make_area_model_state(initial, params, atol, options.bed_height_fraction);

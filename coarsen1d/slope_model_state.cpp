@@ -48,6 +48,8 @@ class SlopeModelState final : public ModelState {
     return kind;
   }
 
+  const std::vector<int>& ids() const override { return records_.ids; }
+
   Snapshot snapshot(double t) const override {
     const Profile profile = reconstruct_profile(landscape_, params_.tan_alpha);
     Snapshot s;

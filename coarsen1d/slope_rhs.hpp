@@ -35,6 +35,7 @@ class SlopeSystem final : public OdeSystem {
   int lower_bandwidth() const override { return 2; }
   double absolute_tolerance(std::size_t i) const override;
   double time_scale(const double* y) override;
+  int root_component(std::size_t k) const override { return static_cast<int>(k); }
 
  private:
   std::size_t heaps_;

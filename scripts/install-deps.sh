@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs, from Debian 12's packages, exactly what the nvs build, tests and figures need.
 # A no-op when everything is present: it asks apt only for the packages that are missing.
+# With --bench it adds what the benchmarks compare against (python3-scipy for the SciPy baseline).
 set -euo pipefail
 
 packages=(
@@ -15,6 +16,9 @@ packages=(
   libtomlplusplus-dev # scene files
   gnuplot-nox         # figures (PNG via pngcairo, SVG)
 )
+if [ "${1:-}" = "--bench" ]; then
+  packages+=(python3-scipy)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

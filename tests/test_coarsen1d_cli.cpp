@@ -38,7 +38,12 @@ std::string read_text(const fs::path& file) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-std::string quoted(const fs::path& path) { return "'" + path.string() + "'"; }
+// Single-quoted for /bin/sh (the temp paths hold no quote).
+std::string quoted(const fs::path& path) {
+  std::string text(1, '\'');
+  text.append(path.string()).push_back('\'');
+  return text;
+}
 
 struct Outcome {
   int status = -1;
@@ -260,13 +265,9 @@ TEST_CASE("coarsen1d CLI: ensemble is identical for any thread count and shard s
   REQUIRE(summary.at("ks_exponential").is_object());
   CHECK(summary["ks_exponential"].contains("3"));
 
-  SECTION("combine refuses a missing shard") {
-    require_input_error(box.nvs("coarsen1d combine " + quoted(shard0) + " --out " + quoted(box.dir / "partial")),
-                        {"1 of 2"});
-  }
-  SECTION("combine refuses a shard given twice") {
-    require_input_error(box.nvs("coarsen1d combine " + quoted(shard0) + " " + quoted(shard0) + " " + quoted(shard1) +
-                                " --out " + quoted(box.dir / "twice")),
-                        {"shard 0", shard0.string()});
-  }
+  require_input_error(box.nvs("coarsen1d combine " + quoted(shard0) + " --out " + quoted(box.dir / "partial")),
+                      {"1 of 2"});
+  require_input_error(box.nvs("coarsen1d combine " + quoted(shard0) + " " + quoted(shard0) + " " + quoted(shard1) +
+                              " --out " + quoted(box.dir / "twice")),
+                      {"shard 0", shard0.string()});
 }
