@@ -1,6 +1,6 @@
 // `nvs coarsen1d ...`: the 1D coarsening model (thesis sections 4.4-4.7). Verbs: run (one
 // realisation), ensemble (tau_N statistics over many), combine (merge ensemble shards), fit-c (C
-// from peak trajectories), work-precision (integrator error against cost).
+// from peak trajectories), work-precision (integrator error against cost), figures (render again).
 #include "cli/cli_support.hpp"
 #include "cli/coarsen1d_options.hpp"
 #include "cli/commands.hpp"
@@ -8,6 +8,7 @@
 #include "coarsen1d/simulate.hpp"
 #include "common/atomic_file.hpp"
 #include "common/csv_table.hpp"
+#include "common/figures.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -134,6 +135,29 @@ void add_run(CLI::App& group) {
   });
 }
 
+void add_figures(CLI::App& group) {
+  struct Options {
+    std::string dir;
+    bool json = false;
+  };
+  auto o = std::make_shared<Options>();
+  auto* verb = group.add_subcommand("figures", "render the figures of an ensemble or work-precision folder again");
+  verb->add_option("dir", o->dir, "folder written by ensemble, combine or work-precision")->required();
+  verb->add_flag("--json", o->json, "print the result as one JSON object");
+  verb->callback([o] {
+    const std::filesystem::path dir(o->dir);
+    if (!std::filesystem::is_directory(dir)) throw InputError("figures: " + o->dir + " is not a folder");
+    nlohmann::json rendered = nlohmann::json::array();
+    const std::pair<const char*, const char*> families[] = {{"tau_N.csv", "coarsen1d_ensemble"},
+                                                             {"work_precision.csv", "coarsen1d_work_precision"}};
+    for (const auto& [table, script] : families) {
+      if (std::filesystem::exists(dir / table) && render_figures(script, dir)) rendered.push_back(script);
+    }
+    if (rendered.empty()) throw InputError("figures: " + o->dir + " has no tau_N.csv or work_precision.csv to plot");
+    report(o->json, {{"dir", o->dir}, {"rendered", rendered}}, "coarsen1d figures: rendered " + rendered.dump() + "\n");
+  });
+}
+
 }  // namespace
 
 void add_coarsen1d_commands(CLI::App& app) {
@@ -143,6 +167,7 @@ void add_coarsen1d_commands(CLI::App& app) {
   add_ensemble_commands(*group);
   add_work_precision_command(*group);
   add_coarsen1d_fit_c_command(*group);
+  add_figures(*group);
 }
 
 }  // namespace nvs::cli

@@ -9,5 +9,6 @@ target_link_libraries(nvs_coarsen1d
   PUBLIC nvs::common
   PRIVATE SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
           SUNDIALS::sunmatrixband_shared SUNDIALS::sunlinsolband_shared
+          SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
           SUNDIALS::sunnonlinsolfixedpoint_shared
           GSL::gsl Eigen3::Eigen nvs_warnings)

@@ -143,12 +143,17 @@ class AreaSystem final : public OdeSystem {
     if (peaks_.right_wall_heap) g[2 * size() - 1] = 1.0;
   }
 
-  bool band_jacobian(const double*, std::vector<JacobianEntry>&) override { return false; }
+  bool jacobian(const double*, std::vector<JacobianEntry>&) override { return false; }
+  bool band_is_exact() const override { return true; }
   int upper_bandwidth() const override { return static_cast<int>(size()) - 1; }
   int lower_bandwidth() const override { return static_cast<int>(size()) - 1; }
   double absolute_tolerance(std::size_t) const override { return atol_; }
 
   int root_component(std::size_t) const override { return -1; }
+  double characteristic_time() const override {
+    const double mean_slope = peaks_.length / (2.0 * static_cast<double>(size()));
+    return mean_slope * mean_slope / params_.C;
+  }
 
   double time_scale(const double* y) override {
     std::vector<double> ydot(size());

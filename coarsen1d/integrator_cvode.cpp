@@ -1,5 +1,6 @@
 // SUNDIALS CVODE for the coarsening models: variable-order BDF with Newton iteration on the
-// analytic band Jacobian of eq. 4.4-4.5 (band linear solver, two bands either side), or
+// analytic band Jacobian of eq. 4.4-4.5 (band linear solver, two bands either side; on the ring,
+// whose wrap-around lies outside the band, the full Jacobian in a dense matrix up to 200 heaps), or
 // Adams-Moulton with fixed-point iteration (no Jacobian). Merges are CVODE roots of the slope
 // lengths, direction decreasing only. Each merge interval is a fresh CVODE problem, since the
 // number of unknowns changes at every merge.
@@ -9,15 +10,25 @@
 #include <cvode/cvode.h>
 #include <sundials/sundials_nonlinearsolver.h>
 #include <sunlinsol/sunlinsol_band.h>
+#include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_band.h>
+#include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 
 namespace nvs::coarsen1d {
 
 namespace {
+
+// Steps are capped at this fraction of the system's characteristic time, so that BDF does not
+// damp the physical instability of near-symmetric states by stepping far beyond its growth time.
+constexpr double max_step_fraction = 0.1;
+
+// Largest system given a dense Newton matrix when the band would be inexact (ring).
+constexpr std::size_t dense_limit = 402;
 
 class CvodeIntegrator final : public SteppingIntegrator {
  public:
@@ -39,6 +50,8 @@ class CvodeIntegrator final : public SteppingIntegrator {
     check_sundials(CVodeInit(memory_, rhs_callback, t0, y_.get()), "CVodeInit");
     check_sundials(CVodeSetUserData(memory_, this), "CVodeSetUserData");
     check_sundials(CVodeSVtolerances(memory_, rtol_, atol_.get()), "CVodeSVtolerances");
+    const double max_step = max_step_fraction * system.characteristic_time();
+    if (std::isfinite(max_step) && max_step > 0.0) check_sundials(CVodeSetMaxStep(memory_, max_step), "CVodeSetMaxStep");
     const int roots = static_cast<int>(system.root_count());
     if (roots > 0) {
       check_sundials(CVodeRootInit(memory_, roots, root_callback), "CVodeRootInit");
@@ -50,14 +63,27 @@ class CvodeIntegrator final : public SteppingIntegrator {
     }
     if (bdf_) {
       const int last = static_cast<int>(n) - 1;
-      const auto upper = static_cast<sunindextype>(std::min(system.upper_bandwidth(), last));
-      const auto lower = static_cast<sunindextype>(std::min(system.lower_bandwidth(), last));
-      matrix_ = check_created(SUNBandMatrix(static_cast<sunindextype>(n), upper, lower, context_.get()), "SUNBandMatrix");
-      linear_solver_ = check_created(SUNLinSol_Band(y_.get(), matrix_, context_.get()), "SUNLinSol_Band");
+      upper_ = std::min(system.upper_bandwidth(), last);
+      lower_ = std::min(system.lower_bandwidth(), last);
+      // On the ring the wrap-around couples the first heap to the last: the band is then only an
+      // approximate Newton matrix, whose corrections no longer conserve sum l and sum r exactly.
+      // Up to dense_limit unknowns the full Jacobian goes into a dense matrix instead.
+      dense_ = !system.band_is_exact() && n <= dense_limit;
+      if (dense_) {
+        const auto size = static_cast<sunindextype>(n);
+        matrix_ = check_created(SUNDenseMatrix(size, size, context_.get()), "SUNDenseMatrix");
+        linear_solver_ = check_created(SUNLinSol_Dense(y_.get(), matrix_, context_.get()), "SUNLinSol_Dense");
+      } else {
+        matrix_ = check_created(SUNBandMatrix(static_cast<sunindextype>(n), upper_, lower_, context_.get()), "SUNBandMatrix");
+        linear_solver_ = check_created(SUNLinSol_Band(y_.get(), matrix_, context_.get()), "SUNLinSol_Band");
+      }
       check_sundials(CVodeSetLinearSolver(memory_, linear_solver_, matrix_), "CVodeSetLinearSolver");
-      if (system.band_jacobian(y0.data(), entries_)) {
+      if (system.jacobian(y0.data(), entries_)) {
         check_sundials(CVodeSetJacFn(memory_, jacobian_callback), "CVodeSetJacFn");
       }
+      // The model conserves sum l and sum r, and a Newton correction with the Jacobian's zero
+      // column sums keeps them exactly, unless CVODE rescales it for a changed gamma.
+      check_sundials(CVodeSetLinearSolutionScaling(memory_, SUNFALSE), "CVodeSetLinearSolutionScaling");
     } else {
       nonlinear_solver_ = check_created(SUNNonlinSol_FixedPoint(y_.get(), 0, context_.get()), "SUNNonlinSol_FixedPoint");
       check_sundials(CVodeSetNonlinearSolver(memory_, nonlinear_solver_), "CVodeSetNonlinearSolver");
@@ -126,8 +152,14 @@ class CvodeIntegrator final : public SteppingIntegrator {
   static int jacobian_callback(double, N_Vector y, N_Vector, SUNMatrix J, void* user, N_Vector, N_Vector, N_Vector) {
     auto* self = static_cast<CvodeIntegrator*>(user);
     SUNMatZero(J);
-    self->system_->band_jacobian(N_VGetArrayPointer(y), self->entries_);
-    for (const auto& e : self->entries_) SM_ELEMENT_B(J, e.row, e.col) = e.value;
+    self->system_->jacobian(N_VGetArrayPointer(y), self->entries_);
+    for (const auto& e : self->entries_) {
+      if (self->dense_) {
+        SM_ELEMENT_D(J, e.row, e.col) += e.value;
+      } else if (e.col - e.row <= self->upper_ && e.row - e.col <= self->lower_) {
+        SM_ELEMENT_B(J, e.row, e.col) += e.value;
+      }
+    }
     return 0;
   }
 
@@ -169,6 +201,8 @@ class CvodeIntegrator final : public SteppingIntegrator {
   SUNLinearSolver linear_solver_ = nullptr;
   SUNNonlinearSolver nonlinear_solver_ = nullptr;
   std::vector<JacobianEntry> entries_;
+  int upper_ = 0, lower_ = 0;
+  bool dense_ = false;
   SolverStats finished_, live_;
 };
 

@@ -24,17 +24,24 @@ class OdeSystem {
   virtual std::size_t root_count() const = 0;
   // Inactive roots (a wall heap's fixed outer slope) are reported as +1.
   virtual void roots(const double* y, double* g) = 0;
-  // Band Jacobian entries d ydot_row / d y_col within the stated bandwidths; false if the model
-  // has no analytic Jacobian (the integrator then uses difference quotients).
-  virtual bool band_jacobian(const double* y, std::vector<JacobianEntry>& entries) = 0;
+  // Jacobian entries d ydot_row / d y_col; false if the model has no analytic Jacobian (the
+  // integrator then uses difference quotients). Most entries lie within the stated bandwidths;
+  // those that do not (the ring's wrap-around) make the band an approximation.
+  virtual bool jacobian(const double* y, std::vector<JacobianEntry>& entries) = 0;
   virtual int upper_bandwidth() const = 0;
   virtual int lower_bandwidth() const = 0;
+  virtual bool band_is_exact() const = 0;
   // Absolute tolerance for component i.
   virtual double absolute_tolerance(std::size_t i) const = 0;
 
   // Time for the first slope to reach zero at its present rate (or, if none is shrinking, for the
   // fastest component to change by its own size): the scale of the interval's first step.
   virtual double time_scale(const double* y) = 0;
+
+  // s^2/C with s the mean slope length: the time in which slopes change by their own size, and
+  // the growth time of the unstable modes of symmetric states (section 4.6). Implicit methods must
+  // not step far beyond it, or they damp those instabilities away.
+  virtual double characteristic_time() const = 0;
 
   // The state component that root k is equal to, or -1 if root k is a function of the whole state.
   virtual int root_component(std::size_t k) const = 0;

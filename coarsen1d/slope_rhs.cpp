@@ -23,29 +23,24 @@ void slope_flux_derivatives(double u, double v, double C, double& df_du, double&
 SlopeSystem::SlopeSystem(const Landscape& landscape, const ModelParams& params, double atol)
     : heaps_(landscape.size()), params_(params), left_wall_heap_(landscape.left_wall_heap),
       right_wall_heap_(landscape.right_wall_heap), atol_(atol),
+      characteristic_time_(std::pow(landscape.total_length() / (2.0 * static_cast<double>(landscape.size())), 2) / params.C),
       a_(heaps_), b_(heaps_) {}
 
 int SlopeSystem::rhs(const double* y, double* ydot) {
   const std::size_t n = heaps_;
+  const double C = params_.C;
   for (std::size_t i = 0; i < n; ++i) {
     const double l = y[2 * i];
     const double r = y[2 * i + 1];
-    const bool wall_heap = (i == 0 && left_wall_heap_) || (i == n - 1 && right_wall_heap_);
-    if (wall_heap) {
-      a_[i] = 0.0;
-      b_[i] = 0.0;
-      continue;
-    }
-    // A trial step far past a merge can leave a heap with no positive extent; such a heap has
-    // already gone and exerts nothing. Slightly negative single slopes keep the smooth formula.
-    if (!(l + r > 0.0)) {
-      a_[i] = 0.0;
-      b_[i] = 0.0;
-      continue;
-    }
-    a_[i] = slope_flux(l, r, params_.C);
-    b_[i] = slope_flux(r, l, params_.C);
+    // a_i = f(l, r) and b_i = f(r, l) share the denominator of eq. 4.5. A trial step far past a
+    // merge can leave a heap with no positive extent; such a heap has gone and exerts nothing.
+    // Slightly negative single slopes keep the smooth formula.
+    const double scale = l + r > 0.0 ? C / ((l * l + r * r) * (l + r)) : 0.0;
+    a_[i] = l * (l - r) * scale;
+    b_[i] = r * (r - l) * scale;
   }
+  if (left_wall_heap_) a_[0] = b_[0] = 0.0;
+  if (right_wall_heap_) a_[n - 1] = b_[n - 1] = 0.0;
   const bool periodic = params_.boundary == Boundary::periodic;
   for (std::size_t i = 0; i < n; ++i) {
     const double a_left = i > 0 ? a_[i - 1] : (periodic ? a_[n - 1] : b_[0]);
@@ -67,7 +62,7 @@ void SlopeSystem::roots(const double* y, double* g) {
   if (right_wall_heap_) g[2 * heaps_ - 1] = 1.0;
 }
 
-bool SlopeSystem::band_jacobian(const double* y, std::vector<JacobianEntry>& entries) {
+bool SlopeSystem::jacobian(const double* y, std::vector<JacobianEntry>& entries) {
   entries.clear();
   const std::size_t n = heaps_;
   const bool periodic = params_.boundary == Boundary::periodic;
@@ -79,13 +74,8 @@ bool SlopeSystem::band_jacobian(const double* y, std::vector<JacobianEntry>& ent
     slope_flux_derivatives(y[2 * i], y[2 * i + 1], params_.C, da_dl[i], da_dr[i]);
     slope_flux_derivatives(y[2 * i + 1], y[2 * i], params_.C, db_dr[i], db_dl[i]);
   }
-  const int size = static_cast<int>(2 * n + 2);
   auto add = [&](std::size_t row, std::size_t col, double value) {
-    const int r = static_cast<int>(row), c = static_cast<int>(col);
-    // Periodic wrap-around entries fall outside the band and are left out: the Newton matrix is
-    // then an approximation, which only slows Newton convergence, never the accuracy.
-    if (c - r > upper_bandwidth() || r - c > lower_bandwidth() || c >= size) return;
-    entries.push_back({r, c, value});
+    entries.push_back({static_cast<int>(row), static_cast<int>(col), value});
   };
   for (std::size_t i = 0; i < n; ++i) {
     if (!(i == 0 && left_wall_heap_)) {

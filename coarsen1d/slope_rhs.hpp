@@ -30,12 +30,14 @@ class SlopeSystem final : public OdeSystem {
   int rhs(const double* y, double* ydot) override;
   std::size_t root_count() const override { return 2 * heaps_; }
   void roots(const double* y, double* g) override;
-  bool band_jacobian(const double* y, std::vector<JacobianEntry>& entries) override;
+  bool jacobian(const double* y, std::vector<JacobianEntry>& entries) override;
   int upper_bandwidth() const override { return 2; }
   int lower_bandwidth() const override { return 2; }
+  bool band_is_exact() const override { return params_.boundary == Boundary::walls; }
   double absolute_tolerance(std::size_t i) const override;
   double time_scale(const double* y) override;
   int root_component(std::size_t k) const override { return static_cast<int>(k); }
+  double characteristic_time() const override { return characteristic_time_; }
 
  private:
   std::size_t heaps_;
@@ -43,6 +45,7 @@ class SlopeSystem final : public OdeSystem {
   bool left_wall_heap_;
   bool right_wall_heap_;
   double atol_;
+  double characteristic_time_;
   std::vector<double> a_, b_;
 };
 

@@ -1,7 +1,7 @@
 // Checks of the 1D model's building blocks against independent values:
 //  - slope_flux (eq. 4.5): f(u, u) = 0 exactly; f(l, r) - f(r, l) equals the peak velocity of
 //    eq. 4.1, C (l - r)/(l^2 + r^2); analytic derivatives against central differences;
-//  - SlopeSystem (eq. 4.4): band Jacobian against a finite-difference Jacobian; the ring conserves
+//  - SlopeSystem (eq. 4.4): analytic Jacobian against a finite-difference Jacobian; the ring conserves
 //    sum l and sum r separately; with walls the wall valleys do not move (dl_0/dt = dx_0/dt);
 //  - the area model (section 4.7): every heap's area constant between merges, total area constant
 //    through merges, with the areas recomputed independently from the peaks.
@@ -54,7 +54,7 @@ TEST_CASE("slope flux of eq. 4.5: exact zero for equal slopes, eq. 4.1 from its 
   }
 }
 
-TEST_CASE("band Jacobian of eq. 4.4 agrees with finite differences", "[coarsen1d][model]") {
+TEST_CASE("Jacobian of eq. 4.4 agrees with finite differences", "[coarsen1d][model]") {
   for (Boundary boundary : {Boundary::walls, Boundary::periodic}) {
     for (bool wall_heaps : {false, true}) {
       if (wall_heaps && boundary == Boundary::periodic) continue;
@@ -71,7 +71,7 @@ TEST_CASE("band Jacobian of eq. 4.4 agrees with finite differences", "[coarsen1d
       std::vector<double> y = state_of(landscape);
       const std::size_t n = system.size();
       std::vector<JacobianEntry> entries;
-      REQUIRE(system.band_jacobian(y.data(), entries));
+      REQUIRE(system.jacobian(y.data(), entries));
       std::map<std::pair<int, int>, double> analytic;
       for (const auto& e : entries) analytic[{e.row, e.col}] += e.value;
       std::vector<double> plus(n), minus(n);
@@ -85,7 +85,6 @@ TEST_CASE("band Jacobian of eq. 4.4 agrees with finite differences", "[coarsen1d
         system.rhs(ym.data(), minus.data());
         for (std::size_t row = 0; row + 2 < n; ++row) {
           const int r = static_cast<int>(row), c = static_cast<int>(col);
-          if (std::abs(r - c) > 2) continue;  // outside the band (the ring's corner entries are left out)
           const double numeric = (plus[row] - minus[row]) / (2 * h);
           const auto it = analytic.find({r, c});
           const double value = it == analytic.end() ? 0.0 : it->second;
@@ -110,6 +109,12 @@ TEST_CASE("ring conserves sum l and sum r; walls keep their valleys", "[coarsen1
   }
   CHECK(std::abs(sum_dl) < 1e-14 * scale);
   CHECK(std::abs(sum_dr) < 1e-14 * scale);
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const std::size_t left = (i + ring.size() - 1) % ring.size(), right = (i + 1) % ring.size();
+    CHECK(ydot[2 * i] == Approx(slope_flux(ring.l[i], ring.r[i], 1.0) - slope_flux(ring.l[left], ring.r[left], 1.0)).epsilon(1e-12));
+    CHECK(ydot[2 * i + 1] ==
+          Approx(slope_flux(ring.r[i], ring.l[i], 1.0) - slope_flux(ring.r[right], ring.l[right], 1.0)).epsilon(1e-12));
+  }
 
   params.boundary = Boundary::walls;
   const Landscape box = random_landscape(6, Boundary::walls, 4);
