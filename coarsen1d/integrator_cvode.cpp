@@ -1,6 +1,6 @@
 // SUNDIALS CVODE for the coarsening models: variable-order BDF with Newton iteration on the
 // analytic band Jacobian of eq. 4.4-4.5 (band linear solver, two bands either side; on the ring,
-// whose wrap-around lies outside the band, the full Jacobian in a dense matrix up to 200 heaps), or
+// whose wrap-around lies outside the band, the full Jacobian in a dense matrix up to 49 heaps), or
 // Adams-Moulton with fixed-point iteration (no Jacobian). Merges are CVODE roots of the slope
 // lengths, direction decreasing only. Each merge interval is a fresh CVODE problem, since the
 // number of unknowns changes at every merge.
@@ -28,7 +28,7 @@ namespace {
 constexpr double max_step_fraction = 0.1;
 
 // Largest system given a dense Newton matrix when the band would be inexact (ring).
-constexpr std::size_t dense_limit = 402;
+constexpr std::size_t dense_limit = 100;
 
 class CvodeIntegrator final : public SteppingIntegrator {
  public:

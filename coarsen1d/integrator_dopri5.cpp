@@ -9,9 +9,8 @@
 #include "stepping_integrator.hpp"
 
 #include "common/error.hpp"
+#include "root_bracket.hpp"
 
-#include <gsl/gsl_errno.h>
-#include <gsl/gsl_roots.h>
 
 #include <algorithm>
 #include <array>
@@ -44,7 +43,6 @@ constexpr double d1 = -12715105075.0 / 11282082432, d3 = 87487479700.0 / 3270041
 constexpr double safety = 0.9, beta = 0.04, expo = 0.2 - 0.75 * beta;
 constexpr double max_shrink = 5.0, max_growth = 10.0;
 constexpr int max_attempts_per_step = 100;
-constexpr int max_root_iterations = 100;
 constexpr double root_precision = 4.0 * std::numeric_limits<double>::epsilon();
 
 class Dopri5Integrator final : public SteppingIntegrator {
@@ -207,24 +205,9 @@ class Dopri5Integrator final : public SteppingIntegrator {
     if (search.candidates.empty()) return result;
     search.y.resize(y_.size());
     search.g.resize(g_new_.size());
-    double lo = 0.0, hi = 1.0;
     gsl_function function{smallest_root_function, &search};
-    gsl_root_fsolver* solver = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-    if (!solver) throw SolverError("nvs-dopri5: GSL root solver allocation failed");
-    if (smallest_root_function(hi, &search) <= 0.0 && gsl_root_fsolver_set(solver, &function, lo, hi) == GSL_SUCCESS) {
-      for (int iteration = 0; iteration < max_root_iterations; ++iteration) {
-        if (gsl_root_fsolver_iterate(solver) != GSL_SUCCESS) break;
-        lo = gsl_root_fsolver_x_lower(solver);
-        hi = gsl_root_fsolver_x_upper(solver);
-        if (smallest_root_function(hi, &search) <= 0.0 &&
-            (hi - lo) * std::abs(h_old_) <= root_precision * (std::abs(t_old_) + std::abs(h_old_))) {
-          break;
-        }
-      }
-    }
-    gsl_root_fsolver_free(solver);
-    // Report the upper end of the bracket, where the crossing slope is not positive.
-    if (smallest_root_function(hi, &search) > 0.0) hi = 1.0;
+    const double hi = bracket_root_from_above(
+        function, 0.0, 1.0, root_precision * (std::abs(t_old_) + std::abs(h_old_)) / std::abs(h_old_));
     dense(hi, y_root_.data());
     if (hi == 1.0) y_root_ = y_;
     system_->roots(y_root_.data(), search.g.data());

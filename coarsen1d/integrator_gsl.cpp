@@ -7,10 +7,10 @@
 #include "integrator.hpp"
 
 #include "common/error.hpp"
+#include "root_bracket.hpp"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>
-#include <gsl/gsl_roots.h>
 
 #include <algorithm>
 #include <cmath>
@@ -22,7 +22,6 @@ namespace nvs::coarsen1d {
 
 namespace {
 
-constexpr int max_root_iterations = 200;
 constexpr int max_step_halvings = 60;
 // Merge times are located to this relative precision of t (the round-off floor).
 constexpr double root_time_precision = 4.0 * std::numeric_limits<double>::epsilon();
@@ -140,20 +139,8 @@ class GslRk8pdIntegrator final : public Integrator {
     ProbeContext context{this, t_before, &y_before, std::vector<double>(n), std::vector<double>(n),
                          std::vector<double>(system_->root_count())};
     gsl_function function{probe, &context};
-    double lo = 0.0;
-    double hi = t_ - t_before;
-    gsl_root_fsolver* solver = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-    if (!solver) throw SolverError("GSL root solver allocation failed");
-    if (probe(hi, &context) <= 0.0 && probe(lo, &context) > 0.0 && gsl_root_fsolver_set(solver, &function, lo, hi) == GSL_SUCCESS) {
-      for (int iteration = 0; iteration < max_root_iterations; ++iteration) {
-        if (gsl_root_fsolver_iterate(solver) != GSL_SUCCESS) break;
-        lo = gsl_root_fsolver_x_lower(solver);
-        hi = gsl_root_fsolver_x_upper(solver);
-        if (gsl_root_test_interval(lo, hi, 0.0, root_time_precision) == GSL_SUCCESS) break;
-      }
-    }
-    gsl_root_fsolver_free(solver);
-    // Report the upper end of the bracket, where the crossing slope is not positive.
+    const double step = t_ - t_before;
+    const double hi = bracket_root_from_above(function, 0.0, step, root_time_precision * (std::abs(t_before) + step));
     probe(hi, &context);
     y_ = context.y_trial;
     t_ = t_before + hi;
