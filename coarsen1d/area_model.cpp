@@ -217,7 +217,7 @@ class AreaModelState final : public ModelState {
   }
 
   OdeSystem& system() override { return *system_; }
-  std::vector<double> state_vector() const override { return peaks_.x; }
+  void state_vector(std::vector<double>& y) const override { y = peaks_.x; }
 
   void load(const std::vector<double>& y) override {
     if (!system_->update(y.data())) throw SolverError("area model at a merge interval's end: " + system_->last_failure());

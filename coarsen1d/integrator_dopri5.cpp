@@ -166,8 +166,8 @@ class Dopri5Integrator final : public SteppingIntegrator {
   struct RootSearch {
     Dopri5Integrator* self;
     std::vector<int> candidates;
-    std::vector<double> y;
-    std::vector<double> g;
+    std::vector<double>& y;  // scratch: dense output of the whole state
+    std::vector<double>& g;  // scratch: root functions there
   };
 
   // Smallest candidate root function at theta, from the dense output.
@@ -198,7 +198,7 @@ class Dopri5Integrator final : public SteppingIntegrator {
     result.t_internal = t_;
     system_->roots(y_.data(), g_new_.data());
     ++stats_.root_evals;
-    RootSearch search{this, {}, {}, {}};
+    RootSearch search{this, {}, root_y_, root_g_};
     for (std::size_t k = 0; k < g_new_.size(); ++k) {
       if (g_old_[k] > 0.0 && g_new_[k] <= 0.0) search.candidates.push_back(static_cast<int>(k));
     }
@@ -235,7 +235,7 @@ class Dopri5Integrator final : public SteppingIntegrator {
   OdeSystem* system_ = nullptr;
   std::vector<double> y_, y_new_, k1_, k2_, k3_, k4_, k5_, k6_, k7_, stage_, atol_, y_root_;
   std::vector<double> r1_, r2_, r3_, r4_, r5_;
-  std::vector<double> g_old_, g_new_;
+  std::vector<double> g_old_, g_new_, root_y_, root_g_;
   double t_ = 0.0, t_old_ = 0.0, h_old_ = 1.0, h_ = 0.0, facold_ = 1e-4;
   SolverStats stats_;
 };

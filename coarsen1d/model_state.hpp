@@ -18,7 +18,8 @@ class ModelState {
  public:
   virtual ~ModelState() = default;
   virtual OdeSystem& system() = 0;
-  virtual std::vector<double> state_vector() const = 0;
+  // Writes the integrator's state vector into y (reusing its storage).
+  virtual void state_vector(std::vector<double>& y) const = 0;
   // Takes the integrator's state at the current time; landscape() then reflects it.
   virtual void load(const std::vector<double>& y) = 0;
   virtual const Landscape& landscape() const = 0;

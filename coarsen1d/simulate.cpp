@@ -30,10 +30,11 @@ std::string to_string(EventKind kind) { return kind == EventKind::merge ? "merge
 namespace {
 
 // True when nothing can change any more: every component's derivative is exactly zero.
-bool is_stationary(ModelState& state) {
+// y and ydot are scratch storage, kept by the caller so large runs do not allocate per interval.
+bool is_stationary(ModelState& state, std::vector<double>& y, std::vector<double>& ydot) {
   OdeSystem& system = state.system();
-  const std::vector<double> y = state.state_vector();
-  std::vector<double> ydot(system.size());
+  state.state_vector(y);
+  ydot.resize(system.size());
   if (system.rhs(y.data(), ydot.data()) != 0) throw SolverError("initial state of a merge interval is outside the model's domain");
   return std::all_of(ydot.begin(), ydot.end(), [](double v) { return v == 0.0; });
 }
@@ -115,10 +116,10 @@ RunResult simulate(const Landscape& initial, const ModelParams& params, const Ru
       next_output += trajectory.every;
     }
   };
-  std::vector<double> y;
+  std::vector<double> y, ydot;
   for (;;) {
     const bool ring_done = params.boundary == Boundary::periodic && state->landscape().size() == 1;
-    if (ring_done || is_stationary(*state)) {
+    if (ring_done || is_stationary(*state, y, ydot)) {
       if (std::isfinite(options.t_end)) {
         emit_until(options.t_end);
         t = std::max(t, options.t_end);
@@ -127,7 +128,8 @@ RunResult simulate(const Landscape& initial, const ModelParams& params, const Ru
       }
       break;
     }
-    integrator->begin(state->system(), t, state->state_vector());
+    state->state_vector(y);
+    integrator->begin(state->system(), t, y);
     AdvanceOutcome outcome;
     for (;;) {
       const double t_stop = tracing ? std::min(next_output, options.t_end) : options.t_end;

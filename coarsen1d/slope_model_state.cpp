@@ -18,15 +18,14 @@ class SlopeModelState final : public ModelState {
 
   OdeSystem& system() override { return *system_; }
 
-  std::vector<double> state_vector() const override {
-    std::vector<double> y(2 * landscape_.size() + 2);
+  void state_vector(std::vector<double>& y) const override {
+    y.resize(2 * landscape_.size() + 2);
     for (std::size_t i = 0; i < landscape_.size(); ++i) {
       y[2 * i] = landscape_.l[i];
       y[2 * i + 1] = landscape_.r[i];
     }
     y[2 * landscape_.size()] = records_.first_valley_x;
     y[2 * landscape_.size() + 1] = records_.first_valley_z;
-    return y;
   }
 
   void load(const std::vector<double>& y) override {
