@@ -150,6 +150,7 @@ class AreaSystem final : public OdeSystem {
   double absolute_tolerance(std::size_t) const override { return atol_; }
 
   int root_component(std::size_t) const override { return -1; }
+  bool invariant_correction(const double*, double*) const override { return false; }
   double characteristic_time() const override {
     const double mean_slope = peaks_.length / (2.0 * static_cast<double>(size()));
     return mean_slope * mean_slope / params_.C;

@@ -8,6 +8,7 @@
 #include "sundials_support.hpp"
 
 #include <cvode/cvode.h>
+#include <cvode/cvode_proj.h>
 #include <sundials/sundials_nonlinearsolver.h>
 #include <sunlinsol/sunlinsol_band.h>
 #include <sunlinsol/sunlinsol_dense.h>
@@ -84,6 +85,13 @@ class CvodeIntegrator final : public SteppingIntegrator {
       // The model conserves sum l and sum r, and a Newton correction with the Jacobian's zero
       // column sums keeps them exactly, unless CVODE rescales it for a changed gamma.
       check_sundials(CVodeSetLinearSolutionScaling(memory_, SUNFALSE), "CVodeSetLinearSolutionScaling");
+      // Where the Newton matrix is only approximate (the band on large rings), or the Jacobian's
+      // column sums are lost to rounding (entries ~ C/u^2 for slopes u near 1e-11), CVODE's
+      // projection puts each step back onto the invariants.
+      if (system.invariant_correction(y0.data(), out_.data())) {
+        check_sundials(CVodeSetProjFn(memory_, projection_callback), "CVodeSetProjFn");
+        check_sundials(CVodeSetProjErrEst(memory_, SUNFALSE), "CVodeSetProjErrEst");
+      }
     } else {
       nonlinear_solver_ = check_created(SUNNonlinSol_FixedPoint(y_.get(), 0, context_.get()), "SUNNonlinSol_FixedPoint");
       check_sundials(CVodeSetNonlinearSolver(memory_, nonlinear_solver_), "CVodeSetNonlinearSolver");
@@ -146,6 +154,12 @@ class CvodeIntegrator final : public SteppingIntegrator {
 
   static int root_callback(double, N_Vector y, double* g, void* user) {
     static_cast<CvodeIntegrator*>(user)->system_->roots(N_VGetArrayPointer(y), g);
+    return 0;
+  }
+
+  static int projection_callback(double, N_Vector y, N_Vector correction, double, N_Vector, void* user) {
+    static_cast<CvodeIntegrator*>(user)->system_->invariant_correction(N_VGetArrayPointer(y),
+                                                                        N_VGetArrayPointer(correction));
     return 0;
   }
 

@@ -43,6 +43,13 @@ class OdeSystem {
   // not step far beyond it, or they damp those instabilities away.
   virtual double characteristic_time() const = 0;
 
+  // Linear invariants of the model (sum l and sum r on the ring, their total with walls): writes
+  // into `correction` the change of y that restores them to their values at the start of the
+  // interval, shared among the slopes in proportion to their squares (the smallest change in a
+  // relative norm, which leaves nearly vanished slopes alone). Returns false if the model has no
+  // such invariants.
+  virtual bool invariant_correction(const double* y, double* correction) const = 0;
+
   // The state component that root k is equal to, or -1 if root k is a function of the whole state.
   virtual int root_component(std::size_t k) const = 0;
 };

@@ -24,7 +24,12 @@ SlopeSystem::SlopeSystem(const Landscape& landscape, const ModelParams& params, 
     : heaps_(landscape.size()), params_(params), left_wall_heap_(landscape.left_wall_heap),
       right_wall_heap_(landscape.right_wall_heap), atol_(atol),
       characteristic_time_(std::pow(landscape.total_length() / (2.0 * static_cast<double>(landscape.size())), 2) / params.C),
-      a_(heaps_), b_(heaps_) {}
+      a_(heaps_), b_(heaps_) {
+  for (std::size_t i = 0; i < heaps_; ++i) {
+    sum_l_ += landscape.l[i];
+    sum_r_ += landscape.r[i];
+  }
+}
 
 int SlopeSystem::rhs(const double* y, double* ydot) {
   const std::size_t n = heaps_;
@@ -130,6 +135,41 @@ double SlopeSystem::time_scale(const double* y) {
   }
   if (std::isfinite(to_first_zero)) return to_first_zero;
   return fastest > 0.0 ? longest / fastest : 1.0;
+}
+
+}  // namespace nvs::coarsen1d
+
+namespace nvs::coarsen1d {
+
+bool SlopeSystem::invariant_correction(const double* y, double* correction) const {
+  const std::size_t n = heaps_;
+  std::fill(correction, correction + size(), 0.0);
+  double sum_l = 0.0, sum_r = 0.0, weight_l = 0.0, weight_r = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(i == 0 && left_wall_heap_)) {
+      sum_l += y[2 * i];
+      weight_l += y[2 * i] * y[2 * i];
+    }
+    if (!(i == n - 1 && right_wall_heap_)) {
+      sum_r += y[2 * i + 1];
+      weight_r += y[2 * i + 1] * y[2 * i + 1];
+    }
+  }
+  double share_l = 0.0, share_r = 0.0;  // correction per unit squared slope
+  if (params_.boundary == Boundary::periodic) {
+    // sum l and sum r are conserved separately (the landscape closes)
+    share_l = weight_l > 0.0 ? (sum_l_ - sum_l) / weight_l : 0.0;
+    share_r = weight_r > 0.0 ? (sum_r_ - sum_r) / weight_r : 0.0;
+  } else {
+    // only the total length between the walls is conserved
+    const double weight = weight_l + weight_r;
+    share_l = share_r = weight > 0.0 ? (sum_l_ + sum_r_ - sum_l - sum_r) / weight : 0.0;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(i == 0 && left_wall_heap_)) correction[2 * i] = share_l * y[2 * i] * y[2 * i];
+    if (!(i == n - 1 && right_wall_heap_)) correction[2 * i + 1] = share_r * y[2 * i + 1] * y[2 * i + 1];
+  }
+  return true;
 }
 
 }  // namespace nvs::coarsen1d

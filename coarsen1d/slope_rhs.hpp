@@ -38,6 +38,7 @@ class SlopeSystem final : public OdeSystem {
   double time_scale(const double* y) override;
   int root_component(std::size_t k) const override { return static_cast<int>(k); }
   double characteristic_time() const override { return characteristic_time_; }
+  bool invariant_correction(const double* y, double* correction) const override;
 
  private:
   std::size_t heaps_;
@@ -46,6 +47,7 @@ class SlopeSystem final : public OdeSystem {
   bool right_wall_heap_;
   double atol_;
   double characteristic_time_;
+  double sum_l_ = 0.0, sum_r_ = 0.0;  // invariants at the start of the interval
   std::vector<double> a_, b_;
 };
 

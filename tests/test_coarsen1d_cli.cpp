@@ -5,9 +5,10 @@
 //     whose sums of l and r differ: exit status 2 and a stderr message naming the offending file and
 //     line, or option and value (and, for the ring, both sums);
 // (2) `nvs --help` and `nvs coarsen1d --help` exit 0 and name the module and its verbs;
-// (3) `run --json` has the contract keys, and its events equal those of nvs::coarsen1d::simulate on
-//     the same input (same doubles: both sides print round-trip decimals); `--events` writes the
-//     header time,n_before,heap,side,kind and one row per JSON event;
+// (3) `run --json` has the contract keys, and its events and final state equal those of
+//     nvs::coarsen1d::simulate on the same input and integrator settings (same doubles: the CLI prints
+//     round-trip decimals); `--events` writes the header time,n_before,heap,side,kind and one row
+//     per JSON event; on the ring and between walls (so both kinds, merge and wall, occur);
 // (4) `ensemble --runs 40 --heaps 30 --seed 7` with 1 thread, with 2 threads, and as shards 0/2 and
 //     1/2 joined by `combine`: byte-identical tau_N.csv and merge_times.csv; summary.json has the
 //     contract keys and equals what --json prints; combine refuses a missing and a repeated shard.
@@ -19,6 +20,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -185,8 +187,8 @@ TEST_CASE("coarsen1d CLI: run --json and --events follow the contract and match 
       init += std::to_string(c.landscape.l[i]) + "," + std::to_string(c.landscape.r[i]) + "\n";
     }
     const fs::path init_file = box.write("init.csv", init), events_file = box.dir / "events.csv";
-    const Outcome outcome = box.nvs("coarsen1d run --bc " + c.bc + " --init " + quoted(init_file) + " --events " +
-                                    quoted(events_file) + " --json");
+    const Outcome outcome = box.nvs("coarsen1d run --bc " + c.bc + " --init " + quoted(init_file) +
+                                    " --integrator cvode-bdf --rtol 1e-10 --events " + quoted(events_file) + " --json");
     INFO("stderr: " << outcome.err);
     REQUIRE(outcome.status == 0);
     const nlohmann::json result = nlohmann::json::parse(outcome.out);
@@ -198,7 +200,10 @@ TEST_CASE("coarsen1d CLI: run --json and --events follow the contract and match 
 
     ModelParams params;
     params.boundary = c.bc == "walls" ? Boundary::walls : Boundary::periodic;
-    const RunResult expected = simulate(c.landscape, params, RunOptions{});
+    RunOptions options;
+    options.integrator = IntegratorKind::cvode_bdf;
+    options.rtol = 1e-10;
+    const RunResult expected = simulate(c.landscape, params, options);
     const nlohmann::json& events = result.at("events");
     REQUIRE(events.size() == expected.events.size());
     REQUIRE(!events.empty());
@@ -210,6 +215,10 @@ TEST_CASE("coarsen1d CLI: run --json and --events follow the contract and match 
       CHECK(events[k].at("side").get<std::string>() == to_string(e.side));
       CHECK(events[k].at("kind").get<std::string>() == to_string(e.kind));
     }
+    const bool has_wall_event = std::any_of(events.begin(), events.end(), [](const nlohmann::json& e) {
+      return e.at("kind") == "wall";
+    });
+    CHECK(has_wall_event == (c.bc == "walls"));
     CHECK(result["final"]["l"].get<std::vector<double>>() == expected.final_state.l);
     CHECK(result["final"]["r"].get<std::vector<double>>() == expected.final_state.r);
 

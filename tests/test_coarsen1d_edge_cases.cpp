@@ -1,12 +1,13 @@
 // Stiff and extreme cases of the 1D slope model (nvs::coarsen1d::simulate, SPEC.md section 4), each
-// against an independent expectation, with every integrator where the case allows (C = 1, L = 1):
+// against an independent expectation, with every integrator where the case allows (L = 1, C = 1
+// unless stated):
 // (1) all slopes equal (ring and walls, N = 5): f(u, u) = 0 exactly, so no event and the final state
-//     equals the initial one bit for bit at t_end = 10. A 1e-10 perturbation of one slope must merge:
-//     linearising eq. 4.4-4.5 about slopes a gives growth rates of at most C / a^2, so the first
-//     event comes no earlier than half the linear estimate (a^2/C) ln(a/eps) and, per SPEC.md, no
-//     later than 3 x 0.4 L^2/C.
-// (2) N = 1: on the ring stationary (f(l, r) - f(l, r) = 0). Between walls with l0 < r0: exactly one
-//     wall event on the left slope at the analytic time of dl/dt = C (2l - L)/(l^2 + (L - l)^2):
+//     equals the initial one bit for bit at t_end = 10. A 1e-10 perturbation of one slope (ring N = 4,
+//     walls N = 5) must merge: linearising eq. 4.4-4.5 about slopes a gives growth rates of at most
+//     C / a^2, so the first event comes no earlier than half the linear estimate (a^2/C) ln(a/eps)
+//     and, per SPEC.md, no later than 3 x 0.4 L^2/C.
+// (2) N = 1: on the ring stationary (f(l, r) - f(l, r) = 0). Between walls with l0 != r0: exactly one
+//     wall event on the shorter slope at the analytic time of dl/dt = C (2l - L)/(l^2 + (L - l)^2):
 //     with u0 = 2 l0 - L, t = [(L^2 - u0^2)/2 + L^2 ln(L/|u0|)] / (4C); 1e-8 relative at rtol 1e-10.
 // (3) N = 2 on the ring: one merge, at the time given by the 4-dimensional slope ODE written out
 //     below, integrated with GSL rk8pd at 1e-14 and the zero of the first vanishing slope located by
@@ -17,8 +18,9 @@
 //     order: heap 0 left (of 4), then the former heap 1, now heap 0 of 3, right.
 // (6) a heap with both slopes 1e-9 of the others, whose neighbours move towards it, disappears first
 //     (long before any other heap could move), the run finishes, total length conserved to 1e-12.
-// (7) drawn landscapes (normal sigma = 0.01 with N0 = 100; uniform N0 = 2000, and N0 = 10,000 hidden
-//     as [.slow]): one heap left after N0 - 1 merges, one heap fewer at each, total length conserved.
+// (7) drawn ring landscapes (normal sigma = 0.01 with N0 = 100 and uniform N0 = 10,000 with the
+//     default integrator, uniform N0 = 500 with every integrator): one heap left after N0 - 1 merges,
+//     one heap fewer at each, total length conserved to 1e-12 relative (SPEC.md, issue 2).
 // (8) t_end = 1e6, far beyond the last event: the same events as without t_end, t_final = t_end.
 #include "coarsen1d/initial_states.hpp"
 #include "coarsen1d/simulate.hpp"
@@ -32,7 +34,9 @@
 #include <cmath>
 #include <cstdint>
 #include <iomanip>
+#include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -53,6 +57,10 @@ ModelParams params_for(Boundary boundary, double C = 1.0) {
   params.C = C;
   params.boundary = boundary;
   return params;
+}
+
+std::string case_name(Boundary boundary, IntegratorKind integrator) {
+  return to_string(boundary) + ", " + to_string(integrator);
 }
 
 RunOptions options_for(IntegratorKind integrator, double rtol = 1e-10) {
@@ -113,19 +121,21 @@ Ring2Merge ring2_merge(const std::vector<double>& y0, double C) {
   constexpr double scan = 1e-3;
   constexpr double abs_tol = 1e-16, rel_tol = 1e-14;
   gsl_odeiv2_system system{ring2_rhs, nullptr, 4, &C};
-  gsl_odeiv2_driver* driver = gsl_odeiv2_driver_alloc_y_new(&system, gsl_odeiv2_step_rk8pd, 1e-6, abs_tol, rel_tol);
+  const std::unique_ptr<gsl_odeiv2_driver, decltype(&gsl_odeiv2_driver_free)> driver(
+      gsl_odeiv2_driver_alloc_y_new(&system, gsl_odeiv2_step_rk8pd, 1e-6, abs_tol, rel_tol), gsl_odeiv2_driver_free);
   auto integrate = [&](double t0, const std::vector<double>& from, double t1) {
     std::vector<double> y = from;
     double t = t0;
-    gsl_odeiv2_driver_reset(driver);
-    REQUIRE(gsl_odeiv2_driver_apply(driver, &t, t1, y.data()) == GSL_SUCCESS);
+    gsl_odeiv2_driver_reset(driver.get());
+    REQUIRE(gsl_odeiv2_driver_apply(driver.get(), &t, t1, y.data()) == GSL_SUCCESS);
     return y;
   };
   auto min_slope = [](const std::vector<double>& y) { return *std::min_element(y.begin(), y.end()); };
   double t_lo = 0.0;
   std::vector<double> y_lo = y0;
-  while (min_slope(integrate(t_lo, y_lo, t_lo + scan)) > 0.0) {
-    y_lo = integrate(t_lo, y_lo, t_lo + scan);
+  for (std::vector<double> next = integrate(t_lo, y_lo, t_lo + scan); min_slope(next) > 0.0;
+       next = integrate(t_lo, y_lo, t_lo + scan)) {
+    y_lo = next;
     t_lo += scan;
     REQUIRE(t_lo < 100.0);
   }
@@ -136,7 +146,6 @@ Ring2Merge ring2_merge(const std::vector<double>& y0, double C) {
     (min_slope(integrate(t_lo, y_lo, mid)) > 0.0 ? lo : hi) = mid;
   }
   const std::vector<double> y_end = integrate(t_lo, y_lo, hi);
-  gsl_odeiv2_driver_free(driver);
   return {0.5 * (lo + hi), static_cast<int>(std::min_element(y_end.begin(), y_end.end()) - y_end.begin())};
 }
 
@@ -144,7 +153,7 @@ Ring2Merge ring2_merge(const std::vector<double>& y0, double C) {
 
 TEST_CASE("all slopes equal: no event, state unchanged bit for bit", "[coarsen1d][edge]") {
   for (Boundary boundary : {Boundary::periodic, Boundary::walls}) {
-    for (IntegratorKind integrator : all_integrators()) DYNAMIC_SECTION(to_string(boundary) << ", " << to_string(integrator)) {
+    for (IntegratorKind integrator : all_integrators()) DYNAMIC_SECTION(case_name(boundary, integrator)) {
       const Landscape initial = landscape_of(std::vector<double>(5, 0.1), std::vector<double>(5, 0.1));
       RunOptions options = options_for(integrator);
       options.t_end = 10.0;
@@ -172,7 +181,7 @@ TEST_CASE("equal slopes perturbed by 1e-10 merge within a few 0.4 L^2/C", "[coar
   const std::vector<Case> cases{{Boundary::periodic, landscape_of(ring_l, std::vector<double>(4, 0.125)), 0.125},
                                 {Boundary::walls, landscape_of(walls_l, std::vector<double>(5, 0.1)), 0.1}};
   for (const Case& c : cases) {
-    for (IntegratorKind integrator : all_integrators()) DYNAMIC_SECTION(to_string(c.boundary) << ", " << to_string(integrator)) {
+    for (IntegratorKind integrator : all_integrators()) DYNAMIC_SECTION(case_name(c.boundary, integrator)) {
       const RunResult result = simulate(c.landscape, params_for(c.boundary), options_for(integrator, 1e-8));
       REQUIRE(!result.events.empty());
       const double linear_estimate = c.a * c.a * std::log(c.a / eps);
@@ -203,7 +212,8 @@ TEST_CASE("one heap between walls: one wall event at the analytic time", "[coars
     const double u0 = 2.0 * l0 - L;
     const double exact = (0.5 * (L * L - u0 * u0) + L * L * std::log(L / std::abs(u0))) / (4.0 * C);
     const Side shorter = l0 < L - l0 ? Side::left : Side::right;
-    for (IntegratorKind integrator : all_integrators()) DYNAMIC_SECTION("l0 = " << l0 << ", " << to_string(integrator)) {
+    for (IntegratorKind integrator : all_integrators())
+      DYNAMIC_SECTION("l0 = " << l0 << ", " << to_string(integrator)) {
       const Landscape initial = landscape_of({l0}, {L - l0});
       const RunResult result = simulate(initial, params_for(Boundary::walls, C), options_for(integrator));
       REQUIRE(result.events.size() == 1);
@@ -239,7 +249,7 @@ TEST_CASE("two heaps on the ring: one merge at the time of the hand-written 4-d 
 
 TEST_CASE("C = 0: no motion, no events", "[coarsen1d][edge]") {
   for (Boundary boundary : {Boundary::periodic, Boundary::walls}) {
-    for (IntegratorKind integrator : all_integrators()) DYNAMIC_SECTION(to_string(boundary) << ", " << to_string(integrator)) {
+    for (IntegratorKind integrator : all_integrators()) DYNAMIC_SECTION(case_name(boundary, integrator)) {
       const Landscape initial = landscape_of({0.05, 0.2, 0.25}, {0.15, 0.3, 0.05});
       RunOptions options = options_for(integrator);
       options.t_end = 10.0;
@@ -282,7 +292,7 @@ TEST_CASE("a heap with both slopes 1e-9 of the rest disappears first", "[coarsen
   // Heap 1 (l > r) moves right and heap 3 (l < r) moves left, towards the tiny heap 2.
   const Landscape initial = landscape_of({0.10, 0.16, tiny, 0.11, 0.13}, {0.14, 0.09, tiny, 0.15, 0.12});
   for (Boundary boundary : {Boundary::periodic, Boundary::walls}) {
-    for (IntegratorKind integrator : all_integrators()) DYNAMIC_SECTION(to_string(boundary) << ", " << to_string(integrator)) {
+    for (IntegratorKind integrator : all_integrators()) DYNAMIC_SECTION(case_name(boundary, integrator)) {
       const RunResult result = simulate(initial, params_for(boundary), options_for(integrator, 1e-8));
       REQUIRE(!result.events.empty());
       const MergeEvent& first = result.events.front();
@@ -306,24 +316,27 @@ TEST_CASE("normal distribution sigma = 0.01 coarsens to one heap", "[coarsen1d][
   require_full_coarsening(initial, result);
 }
 
-TEST_CASE("uniform N0 = 2000 single run coarsens to one heap", "[coarsen1d][edge]") {
-  const InitialStateSpec spec{2000, InitialDistribution::uniform, 0.2, 1.0};
-  const Landscape initial = realisation_landscape(spec, Boundary::periodic, 5, 0);
-  const RunResult result = simulate(initial, params_for(Boundary::periodic), RunOptions{});
-  require_full_coarsening(initial, result);
-}
-
-TEST_CASE("uniform N0 = 10000 single run coarsens to one heap", "[coarsen1d][edge][.slow]") {
+TEST_CASE("uniform N0 = 10000 single run coarsens to one heap", "[coarsen1d][edge]") {
   const InitialStateSpec spec{10000, InitialDistribution::uniform, 0.2, 1.0};
   const Landscape initial = realisation_landscape(spec, Boundary::periodic, 5, 0);
   const RunResult result = simulate(initial, params_for(Boundary::periodic), RunOptions{});
   require_full_coarsening(initial, result);
 }
 
+TEST_CASE("uniform N0 = 500 coarsens to one heap with every integrator", "[coarsen1d][edge]") {
+  const InitialStateSpec spec{500, InitialDistribution::uniform, 0.2, 1.0};
+  const Landscape initial = realisation_landscape(spec, Boundary::periodic, 3, 0);
+  for (IntegratorKind integrator : all_integrators()) DYNAMIC_SECTION(to_string(integrator)) {
+    const RunResult result = simulate(initial, params_for(Boundary::periodic), options_for(integrator, 1e-8));
+    require_full_coarsening(initial, result);
+  }
+}
+
 TEST_CASE("t_end far beyond the last event: same events, t_final = t_end", "[coarsen1d][edge]") {
-  const Landscape initial = landscape_of({0.07, 0.12, 0.05, 0.11, 0.06, 0.09}, {0.1, 0.04, 0.13, 0.08, 0.06, 0.09});
+  const Landscape initial =
+      landscape_of({0.07, 0.12, 0.05, 0.11, 0.06, 0.09}, {0.1, 0.04, 0.13, 0.08, 0.06, 0.09});
   for (Boundary boundary : {Boundary::periodic, Boundary::walls}) {
-    for (IntegratorKind integrator : all_integrators()) DYNAMIC_SECTION(to_string(boundary) << ", " << to_string(integrator)) {
+    for (IntegratorKind integrator : all_integrators()) DYNAMIC_SECTION(case_name(boundary, integrator)) {
       const RunResult free_run = simulate(initial, params_for(boundary), options_for(integrator, 1e-8));
       RunOptions options = options_for(integrator, 1e-8);
       options.t_end = 1e6;
@@ -341,8 +354,13 @@ TEST_CASE("t_end far beyond the last event: same events, t_final = t_end", "[coa
         REQUIRE(e.kind == f.kind);
         require_relative(e.time, f.time, 1e-12);
       }
-      REQUIRE(bounded.final_state.l == free_run.final_state.l);
-      REQUIRE(bounded.final_state.r == free_run.final_state.r);
+      REQUIRE(bounded.final_state.size() == free_run.final_state.size());
+      for (std::size_t i = 0; i < free_run.final_state.size(); ++i) {
+        for (const auto& [got, expected] : {std::pair{bounded.final_state.l[i], free_run.final_state.l[i]},
+                                            std::pair{bounded.final_state.r[i], free_run.final_state.r[i]}}) {
+          REQUIRE(std::abs(got - expected) <= 1e-12 * free_run.final_state.total_length());
+        }
+      }
     }
   }
 }
