@@ -3,15 +3,14 @@
 // on near-degenerate landscapes with one slope 1e-6 of the others, on the ring (dimensionless) and
 // between walls (the experiment's C and L):
 // (1) every integrator at rtol 1e-10 gives the reference's events exactly (n_before, heap, side,
-//     kind); merge times agree within 1e-8 relative for ARKODE ERK and GSL rk8pd at rtol 1e-10, and
-//     for CVODE BDF and Adams at rtol 1e-12 (at 1e-10 BDF is off by up to 2e-7 and Adams by up to
-//     5e-8 on the slopes 1e-6 of the others, where the default absolute tolerance dominates, and BDF
-//     by 1.5e-8 on a long run between walls);
+//     kind); merge times agree within 1e-8 relative for ARKODE ERK, GSL rk8pd and nvs-dopri5 at
+//     rtol 1e-10, and for CVODE BDF and Adams at rtol 1e-12 (measured at 1e-10 before the default
+//     absolute tolerance was tied to the shortest slope: BDF off by up to 2e-7 and Adams by up to
+//     5e-8 on the slopes 1e-6 of the others, and BDF by 1.5e-8 on a long run between walls);
 // (2) the state part-way through a run (t_end between two merges): slope lengths and the peak
 //     positions and heights of the trajectory snapshot within 1e-8 of L;
 // (3) the periodic ring conserves the total length sum(l) + sum(r) to 1e-12 relative, with each
-//     integrator at the rtol of (1) (at 1e-10 CVODE BDF drifts by up to 2e-11: its modified Newton
-//     iteration keeps linear invariants only to its convergence tolerance).
+//     integrator at the rtol of (1).
 // Symmetric states (all slopes equal) are left out: the slope form keeps them exactly, the peak form
 // forms l - r inexactly and lets them merge.
 #include "coarsen1d/simulate.hpp"
