@@ -25,9 +25,11 @@ std::pair<int, int> parse_pair(const std::string& text, char separator, const st
   return {a, b};
 }
 
-nlohmann::json tolerance_basis(bool user_rtol, bool user_integrator) {
-  if (user_rtol || user_integrator) return "chosen by the user (--rtol/--integrator)";
-  return default_ensemble_tolerance_basis;
+nlohmann::json tolerance_basis(const RunOptions& run) {
+  if (run.rtol == default_ensemble_rtol && run.integrator == default_ensemble_integrator) {
+    return default_ensemble_tolerance_basis;
+  }
+  return "chosen by the user (--rtol/--integrator)";
 }
 
 std::string summary_text(const nlohmann::json& summary) {
@@ -95,7 +97,7 @@ void add_ensemble_commands(CLI::App& group) {
     const EnsembleData data = run_ensemble(spec);
     write_ensemble_raw(data, o->out);
     const nlohmann::json summary =
-        write_ensemble_statistics(data, o->out, tolerance_basis(o->model.rtol != 0.0, !o->model.integrator.empty()));
+        write_ensemble_statistics(data, o->out, tolerance_basis(spec.run));
     report(o->json, summary, summary_text(summary));
   });
 
@@ -114,11 +116,7 @@ void add_ensemble_commands(CLI::App& group) {
     const EnsembleData data = combine_shards(dirs);
     ensure_directory(c->out, "--out");
     write_ensemble_raw(data, c->out);
-    const bool default_tolerance = data.spec.run.rtol == default_ensemble_rtol &&
-                                   data.spec.run.integrator == default_ensemble_integrator;
-    const nlohmann::json summary = write_ensemble_statistics(
-        data, c->out, default_tolerance ? nlohmann::json(default_ensemble_tolerance_basis)
-                                        : nlohmann::json("chosen by the user (--rtol/--integrator)"));
+    const nlohmann::json summary = write_ensemble_statistics(data, c->out, tolerance_basis(data.spec.run));
     report(c->json, summary, summary_text(summary));
   });
 }

@@ -5,7 +5,6 @@
 #include "coarsen1d/work_precision.hpp"
 #include "common/atomic_file.hpp"
 
-#include <fstream>
 #include <memory>
 #include <sstream>
 
@@ -32,9 +31,7 @@ void add_work_precision_command(CLI::App& group) {
     o->spec.boundary = parse_boundary(o->bc, "--bc");
     ensure_directory(o->out, "--out");
     const WorkPrecisionResult result = run_work_precision(o->spec);
-    write_work_precision(result, o->spec, o->out);
-    std::ifstream written(std::filesystem::path(o->out) / "work_precision.json");
-    const nlohmann::json out = nlohmann::json::parse(written);
+    const nlohmann::json out = write_work_precision(result, o->spec, o->out);
     std::ostringstream text;
     text << "coarsen1d work-precision: references agree to " << result.reference_disagreement
          << "; tau_N error threshold " << result.recommendation["threshold_rel_error_tau"].get<double>() << "\n";

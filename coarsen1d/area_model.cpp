@@ -211,9 +211,9 @@ class AreaModelState final : public ModelState {
     for (std::size_t i = 0; i < initial.size(); ++i) {
       peaks_.x.push_back(profile.peak_x[i]);
       peaks_.z.push_back(profile.peak_z[i] + lift);
-      records_.ids.push_back(static_cast<int>(i));
+      ids_.push_back(static_cast<int>(i));
     }
-    records_.areas = heap_areas(peaks_, params.boundary, params.tan_alpha);
+    areas_ = heap_areas(peaks_, params.boundary, params.tan_alpha);
     rebuild();
   }
 
@@ -242,26 +242,26 @@ class AreaModelState final : public ModelState {
     } else {
       // In peak form a merge deletes the peak: its neighbour's slope already runs through it.
       const std::size_t into = side == Side::right ? (heap == last ? 0 : heap + 1) : (heap == 0 ? last : heap - 1);
-      records_.areas[into] += records_.areas[heap];
+      areas_[into] += areas_[heap];
       if (heap == 0) peaks_.left_wall_heap = false;
       if (heap == last) peaks_.right_wall_heap = false;
       const auto offset = static_cast<std::ptrdiff_t>(heap);
       peaks_.x.erase(peaks_.x.begin() + offset);
       peaks_.z.erase(peaks_.z.begin() + offset);
-      records_.areas.erase(records_.areas.begin() + offset);
-      records_.ids.erase(records_.ids.begin() + offset);
+      areas_.erase(areas_.begin() + offset);
+      ids_.erase(ids_.begin() + offset);
     }
-    solve_heights(peaks_, records_.areas, params_.boundary, params_.tan_alpha);
+    solve_heights(peaks_, areas_, params_.boundary, params_.tan_alpha);
     rebuild();
     return kind;
   }
 
-  const std::vector<int>& ids() const override { return records_.ids; }
+  const std::vector<int>& ids() const override { return ids_; }
 
   Snapshot snapshot(double t) const override {
     Snapshot s;
     s.t = t;
-    s.ids = records_.ids;
+    s.ids = ids_;
     s.x = peaks_.x;
     s.z = peaks_.z;
     s.l = landscape_.l;
@@ -278,13 +278,14 @@ class AreaModelState final : public ModelState {
 
   void rebuild() {
     refresh_landscape();
-    system_ = std::make_unique<AreaSystem>(peaks_, records_.areas, params_, atol_);
+    system_ = std::make_unique<AreaSystem>(peaks_, areas_, params_, atol_);
   }
 
   ModelParams params_;
   double atol_;
   PeakLandscape peaks_;
-  HeapRecords records_;
+  std::vector<int> ids_;       // stable heap ids
+  std::vector<double> areas_;  // each heap's area, constant between merges, summed at a merge
   Landscape landscape_;
   std::unique_ptr<AreaSystem> system_;
 };

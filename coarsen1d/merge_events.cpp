@@ -9,11 +9,6 @@ void remove_heap(Landscape& landscape, HeapRecords& records, std::size_t heap) {
   landscape.l.erase(landscape.l.begin() + offset);
   landscape.r.erase(landscape.r.begin() + offset);
   records.ids.erase(records.ids.begin() + offset);
-  if (!records.areas.empty()) records.areas.erase(records.areas.begin() + offset);
-}
-
-void add_area(HeapRecords& records, std::size_t into, std::size_t from) {
-  if (!records.areas.empty()) records.areas[into] += records.areas[from];
 }
 
 }  // namespace
@@ -43,7 +38,6 @@ EventKind apply_slope_event(Landscape& landscape, HeapRecords& records, std::siz
   if (side == Side::right) {
     const std::size_t into = heap == last ? 0 : heap + 1;
     landscape.l[into] += landscape.l[heap];
-    add_area(records, into, heap);
     if (heap == last) {
       // On the ring heap N-1 joins heap 0, whose left valley is now the one left of heap N-1.
       records.first_valley_x -= landscape.l[heap] + landscape.r[heap];
@@ -55,7 +49,6 @@ EventKind apply_slope_event(Landscape& landscape, HeapRecords& records, std::siz
   }
   const std::size_t into = heap == 0 ? last : heap - 1;
   landscape.r[into] += landscape.r[heap];
-  add_area(records, into, heap);
   if (heap == 0) {
     // On the ring heap 0 joins heap N-1: the first valley is now the one right of old heap 0.
     records.first_valley_x += landscape.l[0] + landscape.r[0];

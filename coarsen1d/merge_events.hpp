@@ -11,10 +11,9 @@
 
 namespace nvs::coarsen1d {
 
-// Per-heap quantities that travel with the heaps through merges.
+// What travels with the slopes through merges.
 struct HeapRecords {
   std::vector<int> ids;        // stable id: index of the heap in the initial landscape
-  std::vector<double> areas;   // area model only (empty otherwise); summed at a merge
   double first_valley_x = 0.0; // valley left of heap 0 (moves when heap 0 or heap N-1 wraps)
   double first_valley_z = 0.0;
 };

@@ -165,7 +165,7 @@ WorkPrecisionResult run_work_precision(const WorkPrecisionSpec& spec) {
   return result;
 }
 
-void write_work_precision(const WorkPrecisionResult& result, const WorkPrecisionSpec& spec, const std::filesystem::path& dir) {
+nlohmann::json write_work_precision(const WorkPrecisionResult& result, const WorkPrecisionSpec& spec, const std::filesystem::path& dir) {
   CsvText csv({"integrator", "rtol", "max_rel_error", "wall_time_s", "rhs_evals", "steps", "mean_rel_error",
                "max_rel_error_tau", "sequence_mismatches"});
   nlohmann::json rows = nlohmann::json::array();
@@ -193,6 +193,7 @@ void write_work_precision(const WorkPrecisionResult& result, const WorkPrecision
                         {"recommendation", result.recommendation}};
   write_json_atomically(dir / "work_precision.json", out);
   render_figures("coarsen1d_work_precision", dir);
+  return out;
 }
 
 }  // namespace nvs::coarsen1d

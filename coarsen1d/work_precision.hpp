@@ -53,8 +53,8 @@ struct WorkPrecisionResult {
 
 WorkPrecisionResult run_work_precision(const WorkPrecisionSpec& spec);
 
-// work_precision.csv, work_precision.json and the figure.
-void write_work_precision(const WorkPrecisionResult& result, const WorkPrecisionSpec& spec,
+// work_precision.csv, work_precision.json and the figure; returns what went into the JSON file.
+nlohmann::json write_work_precision(const WorkPrecisionResult& result, const WorkPrecisionSpec& spec,
                           const std::filesystem::path& dir);
 
 }  // namespace nvs::coarsen1d

@@ -2,6 +2,7 @@
 
 #include "error.hpp"
 
+#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -12,8 +13,10 @@
 namespace nvs {
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
-  const std::filesystem::path temporary =
-      path.string() + ".tmp." + std::to_string(static_cast<long>(::getpid()));
+  // pid and a per-process counter: concurrent writers, threads included, never share a temporary.
+  static std::atomic<unsigned long> writes{0};
+  const std::filesystem::path temporary = path.string() + ".tmp." + std::to_string(static_cast<long>(::getpid())) +
+                                          "." + std::to_string(writes.fetch_add(1));
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     if (!out) throw InputError("cannot write " + temporary.string() + ": " + std::strerror(errno));

@@ -4,8 +4,8 @@
 //  - SlopeSystem (eq. 4.4): analytic Jacobian against a finite-difference Jacobian; the ring conserves
 //    sum l and sum r separately; with walls the wall valleys do not move (dl_0/dt = dx_0/dt);
 //  - the area model (section 4.7): every heap's area constant between merges, total area constant
-//    through merges, with the areas recomputed independently from the peaks.
-#include "coarsen1d/area_model.hpp"
+//    through merges, with the areas recomputed in the test from the peaks alone (eq. 4.3 valleys,
+//    trapezoids).
 #include "coarsen1d/initial_states.hpp"
 #include "coarsen1d/simulate.hpp"
 #include "coarsen1d/slope_rhs.hpp"
@@ -143,10 +143,29 @@ TEST_CASE("area model keeps every heap's area between merges and the total throu
     const RunResult result = simulate(initial, params, options, request);
     REQUIRE(result.events.size() >= 3);
     REQUIRE(snapshots.size() > 10);
+    // Areas recomputed here from the peaks alone: valleys by eq. 4.3 (mirror images at the walls),
+    // then the trapezoids under the two straight slopes of each heap, measured from z = 0.
+    const double t = params.tan_alpha, L = initial.total_length();
     auto areas_of = [&](const Snapshot& s) {
-      PeakLandscape peaks{s.x, s.z, s.l.front() == 0.0 && boundary == Boundary::walls,
-                          s.r.back() == 0.0 && boundary == Boundary::walls, initial.total_length()};
-      return heap_areas(peaks, boundary, params.tan_alpha);
+      const std::size_t n = s.x.size();
+      auto valley = [&](double xa, double za, double xb, double zb) {
+        const double x = 0.5 * (xa + xb) - (zb - za) / (2.0 * t);
+        return std::pair{x, za - t * (x - xa)};
+      };
+      std::vector<double> areas(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        const bool first = i == 0, last = i + 1 == n;
+        std::pair<double, double> left, right;
+        if (boundary == Boundary::walls) {
+          left = first ? std::pair{0.0, s.z[i] - t * s.x[i]} : valley(s.x[i - 1], s.z[i - 1], s.x[i], s.z[i]);
+          right = last ? std::pair{L, s.z[i] - t * (L - s.x[i])} : valley(s.x[i], s.z[i], s.x[i + 1], s.z[i + 1]);
+        } else {
+          left = first ? valley(s.x[n - 1] - L, s.z[n - 1], s.x[i], s.z[i]) : valley(s.x[i - 1], s.z[i - 1], s.x[i], s.z[i]);
+          right = last ? valley(s.x[i], s.z[i], s.x[0] + L, s.z[0]) : valley(s.x[i], s.z[i], s.x[i + 1], s.z[i + 1]);
+        }
+        areas[i] = 0.5 * (s.x[i] - left.first) * (s.z[i] + left.second) + 0.5 * (right.first - s.x[i]) * (s.z[i] + right.second);
+      }
+      return areas;
     };
     const auto first = areas_of(snapshots.front());
     double total0 = 0;
