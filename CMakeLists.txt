@@ -29,7 +29,9 @@ add_library(nvs_warnings INTERFACE)
 target_compile_options(nvs_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
 add_subdirectory(common)
+add_subdirectory(plate_mechanics)
 add_subdirectory(coarsen1d)
+add_subdirectory(chladni_theory)
 add_subdirectory(cli)
 
 # A dependency's package configuration may turn CTest's BUILD_TESTING off; the tests have their own switch.

@@ -1,6 +1,14 @@
-# Benchmarks are scripts (bench/*.sh), run by hand against the built nvs; they are not tests.
+# Benchmarks are run by hand (`cmake --build build --target bench`), never by the tests.
+add_executable(nvs_plate_chladni_bench EXCLUDE_FROM_ALL plate_chladni_bench.cpp)
+target_link_libraries(nvs_plate_chladni_bench PRIVATE nvs::plate_mechanics nvs::chladni_theory nvs_warnings)
 add_custom_target(bench
   COMMAND ${PROJECT_SOURCE_DIR}/bench/coarsen1d_bench.sh
-  DEPENDS nvs
+  COMMAND $<TARGET_FILE:nvs_plate_chladni_bench>
+  DEPENDS nvs nvs_plate_chladni_bench
   USES_TERMINAL
-  COMMENT "1D coarsening benchmarks")
+  COMMENT "1D coarsening, plate mechanics and Chladni theory benchmarks")
+add_custom_target(bench-plate-chladni
+  COMMAND $<TARGET_FILE:nvs_plate_chladni_bench>
+  DEPENDS nvs_plate_chladni_bench
+  USES_TERMINAL
+  COMMENT "plate mechanics and Chladni theory benchmarks")

@@ -16,4 +16,14 @@ void add_work_precision_command(CLI::App& coarsen1d);
 // Verb `nvs coarsen1d fit-c` (cli/coarsen1d_fit_c.cpp).
 void add_coarsen1d_fit_c_command(CLI::App& coarsen1d);
 
+void add_plate_commands(CLI::App& app);
+
+// Verb `nvs plate work-precision` (cli/plate_work_precision.cpp).
+void add_plate_work_precision_command(CLI::App& plate);
+
+void add_chladni_commands(CLI::App& app);
+
+// Verb `nvs chladni work-precision` (cli/chladni_work_precision.cpp).
+void add_chladni_work_precision_command(CLI::App& chladni);
+
 }  // namespace nvs::cli

@@ -11,10 +11,13 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"nvs (newtonstokes): granular physics where air matters.\n"
-               "Reduced Faraday-heap coarsening models, their tau_N statistics, and figures."};
+               "Reduced Faraday-heap coarsening models and their tau_N statistics; plate mechanics and\n"
+               "Chladni theory; figures."};
   app.require_subcommand(1);
   app.set_version_flag("--version", "nvs 0.1.0");
   nvs::cli::add_coarsen1d_commands(app);
+  nvs::cli::add_plate_commands(app);
+  nvs::cli::add_chladni_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -2,7 +2,7 @@
 // comparison method for the work-precision study; merges are ARKODE roots of the slope lengths,
 // and output comes from ARKODE's dense-output interpolant.
 #include "stepping_integrator.hpp"
-#include "sundials_support.hpp"
+#include "common/sundials_support.hpp"
 
 #include <arkode/arkode_erkstep.h>
 

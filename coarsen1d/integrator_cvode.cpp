@@ -5,7 +5,7 @@
 // lengths, direction decreasing only. Each merge interval is a fresh CVODE problem, since the
 // number of unknowns changes at every merge.
 #include "stepping_integrator.hpp"
-#include "sundials_support.hpp"
+#include "common/sundials_support.hpp"
 
 #include <cvode/cvode.h>
 #include <cvode/cvode_proj.h>

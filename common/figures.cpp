@@ -15,7 +15,25 @@ std::filesystem::path figure_scripts_dir() {
   return NVS_FIGURE_SCRIPTS_DIR;
 }
 
+namespace {
+
+std::string gnuplot_string_assignment(const std::string& name, const std::string& value) {
+  std::string escaped;
+  for (char c : value) {
+    if (c == '\'') escaped += "''";
+    else escaped += c;
+  }
+  return name + "='" + escaped + "'";
+}
+
+}  // namespace
+
 bool render_figures(const std::string& script, const std::filesystem::path& dir) {
+  return render_figures(script, dir, {});
+}
+
+bool render_figures(const std::string& script, const std::filesystem::path& dir,
+                    const std::vector<std::pair<std::string, std::string>>& variables) {
   const std::string gnuplot = std::string(NVS_GNUPLOT).empty() || std::string(NVS_GNUPLOT).ends_with("NOTFOUND")
                                   ? std::string("gnuplot")
                                   : std::string(NVS_GNUPLOT);
@@ -24,13 +42,8 @@ bool render_figures(const std::string& script, const std::filesystem::path& dir)
     std::fprintf(stderr, "nvs: figure script %s not found; figures not rendered\n", script_path.c_str());
     return false;
   }
-  std::string dir_text = std::filesystem::absolute(dir).string();
-  std::string escaped;
-  for (char c : dir_text) {
-    if (c == '\'') escaped += "''";
-    else escaped += c;
-  }
-  std::string assignment = "dir='" + escaped + "'";
+  std::string assignment = gnuplot_string_assignment("dir", std::filesystem::absolute(dir).string());
+  for (const auto& [name, value] : variables) assignment += "; " + gnuplot_string_assignment(name, value);
   std::string script_text = script_path.string();
   std::vector<char*> argv{const_cast<char*>(gnuplot.c_str()), const_cast<char*>("-e"), assignment.data(),
                           script_text.data(), nullptr};

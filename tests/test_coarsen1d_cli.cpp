@@ -13,6 +13,7 @@
 //     1/2 joined by `combine`: byte-identical tau_N.csv and merge_times.csv; summary.json has the
 //     contract keys and equals what --json prints; combine refuses a missing and a repeated shard.
 // Figures are switched off (NVS_FIGURE_SCRIPTS points at a folder without scripts) to keep this fast.
+#include "cli_sandbox.hpp"
 #include "coarsen1d/simulate.hpp"
 
 #include <catch2/catch.hpp>
@@ -34,78 +35,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace nvs::coarsen1d;
-
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-// Single-quoted for /bin/sh (the temp paths hold no quote).
-std::string quoted(const fs::path& path) {
-  std::string text(1, '\'');
-  text.append(path.string()).push_back('\'');
-  return text;
-}
-
-struct Outcome {
-  int status = -1;
-  std::string out, err;
-};
-
-// A fresh folder under the system temp dir, removed at scope exit, in which `nvs` is run.
-struct Sandbox {
-  fs::path dir;
-  int calls = 0;
-  Sandbox() {
-    std::random_device device;
-    dir = fs::temp_directory_path() / ("nvs-cli-" + std::to_string(device()) + "-" + std::to_string(device()));
-    fs::create_directories(dir / "no-figures");
-  }
-  ~Sandbox() { fs::remove_all(dir); }
-  Sandbox(const Sandbox&) = delete;
-  Sandbox& operator=(const Sandbox&) = delete;
-
-  fs::path write(const std::string& name, const std::string& text) const {
-    std::ofstream(dir / name) << text;
-    return dir / name;
-  }
-
-  // Runs `nvs ARGS`, capturing stdout and stderr in files.
-  Outcome nvs(const std::string& args) {
-    const std::string tag = std::to_string(++calls);
-    const fs::path out = dir / ("stdout-" + tag), err = dir / ("stderr-" + tag);
-    const std::string command = "NVS_FIGURE_SCRIPTS=" + quoted(dir / "no-figures") + " " + quoted(NVS_BINARY) + " " +
-                                args + " >" + quoted(out) + " 2>" + quoted(err);
-    const int raw = std::system(command.c_str());
-    Outcome outcome;
-    outcome.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    outcome.out = read_text(out);
-    outcome.err = read_text(err);
-    return outcome;
-  }
-};
-
-// Exit status 2 and every one of `names` in the message on stderr.
-void require_input_error(const Outcome& outcome, const std::vector<std::string>& names) {
-  INFO("stderr: " << outcome.err);
-  REQUIRE(outcome.status == 2);
-  for (const auto& name : names) {
-    INFO("expected in the message: " << name);
-    CHECK(outcome.err.find(name) != std::string::npos);
-  }
-}
-
-std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream lines(text);
-  for (std::string line; std::getline(lines, line);) {
-    std::vector<std::string> fields;
-    std::istringstream cells(line);
-    for (std::string cell; std::getline(cells, cell, ',');) fields.push_back(cell);
-    rows.push_back(fields);
-  }
-  return rows;
-}
+using namespace nvs::test;
 
 }  // namespace
 

@@ -8,7 +8,7 @@
 
 #include <string>
 
-namespace nvs::coarsen1d {
+namespace nvs {
 
 inline void check_sundials(int flag, const char* call) {
   if (flag < 0) throw SolverError(std::string(call) + " failed with flag " + std::to_string(flag));
@@ -52,4 +52,4 @@ class SerialVector {
   N_Vector vector_ = nullptr;
 };
 
-}  // namespace nvs::coarsen1d
+}  // namespace nvs
