@@ -1,6 +1,7 @@
 #include "chladni_theory/dimensionless_numbers.hpp"
 
 #include "common/error.hpp"
+#include "common/validation.hpp"
 #include "common/number_format.hpp"
 #include "common/units.hpp"
 
@@ -10,17 +11,12 @@
 namespace nvs::chladni {
 
 DimensionlessNumbers dimensionless_numbers(const SetupParameters& s) {
-  auto positive = [](double value, const char* name) {
-    if (!std::isfinite(value) || value <= 0.0) {
-      throw InputError(std::string(name) + " = " + format_double(value) + ": must be positive and finite");
-    }
-  };
-  positive(s.d, "--d");
-  positive(s.rho, "--rho");
-  positive(s.a, "--a");
-  positive(s.f, "--f");
-  positive(s.mu_gas, "--mu-gas");
-  positive(s.rho_gas, "--rho-gas");
+  require_positive_finite(s.d, "--d");
+  require_positive_finite(s.rho, "--rho");
+  require_positive_finite(s.a, "--a");
+  require_positive_finite(s.f, "--f");
+  require_positive_finite(s.mu_gas, "--mu-gas");
+  require_positive_finite(s.rho_gas, "--rho-gas");
   const double g = gravity_acceleration;
   const double omega = 2.0 * std::numbers::pi * s.f;
   const double nu = s.mu_gas / s.rho_gas;

@@ -1,6 +1,7 @@
 #include "chladni_theory/plate_driven_flow.hpp"
 
 #include "common/error.hpp"
+#include "common/validation.hpp"
 #include "common/number_format.hpp"
 
 #include <cmath>
@@ -17,15 +18,10 @@ constexpr double small_parameter_limit = 0.1;
 }  // namespace
 
 PlateFlow plate_driven_flow(const PlateFlowSetup& s, double x, double y, double t) {
-  auto positive = [](double value, const char* name) {
-    if (!std::isfinite(value) || value <= 0.0) {
-      throw InputError(std::string(name) + " = " + format_double(value) + ": must be positive and finite");
-    }
-  };
-  positive(s.L, "--L");
-  positive(s.H, "--H");
-  positive(s.a, "--a");
-  positive(s.f, "--f");
+  require_positive_finite(s.L, "--L");
+  require_positive_finite(s.H, "--H");
+  require_positive_finite(s.a, "--a");
+  require_positive_finite(s.f, "--f");
   if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(t)) {
     throw InputError("--x, --y, --t = " + format_double(x) + ", " + format_double(y) + ", " + format_double(t) +
                      ": must be finite");

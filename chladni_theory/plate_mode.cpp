@@ -3,6 +3,7 @@
 #include "common/error.hpp"
 #include "common/number_format.hpp"
 #include "common/units.hpp"
+#include "common/validation.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -19,15 +20,10 @@ void validate_mode(const PlateMode& mode, std::string_view where) {
   const std::string w(where);
   if (mode.k < 1) throw InputError(w + "--k = " + std::to_string(mode.k) + ": mode numbers start at 1");
   if (mode.l < 1) throw InputError(w + "--l = " + std::to_string(mode.l) + ": mode numbers start at 1");
-  auto positive = [&](double value, const char* name) {
-    if (!std::isfinite(value) || value <= 0.0) {
-      throw InputError(w + name + " = " + format_double(value) + ": must be positive and finite");
-    }
-  };
-  positive(mode.Lx, "--Lx");
-  positive(mode.Ly, "--Ly");
-  positive(mode.f, "--f");
-  positive(mode.gamma, "--gamma");
+  require_positive_finite(mode.Lx, w + "--Lx");
+  require_positive_finite(mode.Ly, w + "--Ly");
+  require_positive_finite(mode.f, w + "--f");
+  require_positive_finite(mode.gamma, w + "--gamma");
 }
 
 void require_sub_g(const PlateMode& mode, bool override_validity, std::string_view what) {

@@ -4,6 +4,7 @@
 
 #include "common/error.hpp"
 #include "common/number_format.hpp"
+#include "common/validation.hpp"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -20,11 +21,7 @@ inline void report(bool json, const nlohmann::json& result, const std::string& t
   if (!text.empty()) std::fprintf(stderr, "%s", text.c_str());
 }
 
-inline void require_positive(double value, const std::string& option) {
-  if (!std::isfinite(value) || value <= 0.0) {
-    throw InputError(option + " = " + format_double(value) + ": must be positive and finite");
-  }
-}
+inline void require_positive(double value, const std::string& option) { require_positive_finite(value, option); }
 
 inline void require_non_negative(double value, const std::string& option) {
   if (!std::isfinite(value) || value < 0.0) {

@@ -2,6 +2,7 @@
 
 #include "common/error.hpp"
 #include "common/number_format.hpp"
+#include "common/validation.hpp"
 
 #include <cmath>
 
@@ -22,24 +23,13 @@ double bending_stiffness(const Plate& plate) {
 
 double mass_per_area(const Plate& plate) { return plate.rho * plate.h; }
 
-namespace {
-
-void require_positive(double value, std::string_view name, std::string_view where) {
-  if (!std::isfinite(value) || value <= 0.0) {
-    throw InputError(std::string(where) + ": " + std::string(name) + " = " + format_double(value) +
-                     ": must be positive and finite");
-  }
-}
-
-}  // namespace
-
 void validate_plate(const Plate& plate, std::string_view where) {
-  require_positive(plate.a, "a", where);
-  require_positive(plate.b, "b", where);
-  require_positive(plate.h, "h", where);
-  require_positive(plate.rho, "rho", where);
+  require_positive_finite(plate.a, std::string(where) + ": a");
+  require_positive_finite(plate.b, std::string(where) + ": b");
+  require_positive_finite(plate.h, std::string(where) + ": h");
+  require_positive_finite(plate.rho, std::string(where) + ": rho");
   if (plate.kind == PlateKind::plate) {
-    require_positive(plate.E, "E", where);
+    require_positive_finite(plate.E, std::string(where) + ": E");
     // Positive definiteness of the isotropic elastic energy needs -1 < nu < 1/2.
     if (!std::isfinite(plate.nu) || plate.nu <= -1.0 || plate.nu >= 0.5) {
       throw InputError(std::string(where) + ": nu = " + format_double(plate.nu) +
