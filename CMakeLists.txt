@@ -31,6 +31,7 @@ target_compile_options(nvs_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow 
 add_subdirectory(common)
 add_subdirectory(plate_mechanics)
 add_subdirectory(coarsen1d)
+add_subdirectory(coarsen2d)
 add_subdirectory(chladni_theory)
 add_subdirectory(cli)
 

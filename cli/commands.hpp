@@ -16,6 +16,8 @@ void add_work_precision_command(CLI::App& coarsen1d);
 // Verb `nvs coarsen1d fit-c` (cli/coarsen1d_fit_c.cpp).
 void add_coarsen1d_fit_c_command(CLI::App& coarsen1d);
 
+void add_coarsen2d_commands(CLI::App& app);
+
 void add_plate_commands(CLI::App& app);
 
 // Verb `nvs plate work-precision` (cli/plate_work_precision.cpp).

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "nvs 0.1.0");
   nvs::cli::add_coarsen1d_commands(app);
+  nvs::cli::add_coarsen2d_commands(app);
   nvs::cli::add_plate_commands(app);
   nvs::cli::add_chladni_commands(app);
   try {

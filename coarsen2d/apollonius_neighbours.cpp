@@ -1,0 +1,66 @@
+#include "coarsen2d/apollonius_neighbours.hpp"
+
+#include <CGAL/Apollonius_graph_2.h>
+#include <CGAL/Apollonius_graph_filtered_traits_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <algorithm>
+#include <map>
+#include <utility>
+
+namespace nvs::coarsen2d {
+
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Traits = CGAL::Apollonius_graph_filtered_traits_2<Kernel>;
+using Graph = CGAL::Apollonius_graph_2<Traits>;
+
+// Below this many visible sites CGAL's graph has dimension < 2; every pair is then a candidate.
+constexpr std::size_t all_pairs_limit = 3;
+
+}  // namespace
+
+NeighbourGraph apollonius_neighbours(const std::vector<WeightedSite>& sites) {
+  const std::size_t n = sites.size();
+  NeighbourGraph result;
+  result.neighbours.assign(n, {});
+  result.hidden.assign(n, true);
+  Graph graph;
+  std::map<std::pair<double, double>, int> index_of;
+  for (std::size_t i = 0; i < n; ++i) {
+    graph.insert(Traits::Site_2(Traits::Point_2(sites[i].x, sites[i].y), sites[i].weight));
+    index_of.emplace(std::pair{sites[i].x, sites[i].y}, static_cast<int>(i));
+  }
+  std::vector<int> visible;
+  for (auto v = graph.finite_vertices_begin(); v != graph.finite_vertices_end(); ++v) {
+    const auto& p = v->site().point();
+    const int i = index_of.at({p.x(), p.y()});
+    result.hidden[static_cast<std::size_t>(i)] = false;
+    visible.push_back(i);
+  }
+  if (graph.dimension() < 2 || visible.size() <= all_pairs_limit) {
+    for (int i : visible) {
+      for (int j : visible) {
+        if (i != j) result.neighbours[static_cast<std::size_t>(i)].push_back(j);
+      }
+    }
+    return result;
+  }
+  for (auto v = graph.finite_vertices_begin(); v != graph.finite_vertices_end(); ++v) {
+    const auto& p = v->site().point();
+    auto& list = result.neighbours[static_cast<std::size_t>(index_of.at({p.x(), p.y()}))];
+    auto circulator = graph.incident_vertices(v), done = circulator;
+    do {
+      if (!graph.is_infinite(circulator)) {
+        const auto& q = circulator->site().point();
+        list.push_back(index_of.at({q.x(), q.y()}));
+      }
+    } while (++circulator != done);
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+  }
+  return result;
+}
+
+}  // namespace nvs::coarsen2d

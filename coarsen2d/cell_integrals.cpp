@@ -1,0 +1,229 @@
+#include "coarsen2d/cell_integrals.hpp"
+
+#include "coarsen2d/apollonius_neighbours.hpp"
+#include "coarsen2d/cell_boundary.hpp"
+#include "common/error.hpp"
+
+#include <gsl/gsl_integration.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <memory>
+#include <numbers>
+
+namespace nvs::coarsen2d {
+
+namespace {
+
+constexpr double pi = std::numbers::pi;
+constexpr double min_partition_width = 1e-9;  // radians; below this the arc's contribution is negligible
+constexpr double rounding_tolerance = 1e-14;   // relative: the two estimates cannot agree better than this
+
+// Gauss-Legendre nodes and weights on [-1, 1] from GSL, computed once per order.
+class GaussLegendre {
+ public:
+  explicit GaussLegendre(int points) {
+    std::unique_ptr<gsl_integration_glfixed_table, decltype(&gsl_integration_glfixed_table_free)> table(
+        gsl_integration_glfixed_table_alloc(static_cast<std::size_t>(points)), &gsl_integration_glfixed_table_free);
+    if (!table) throw SolverError("gsl_integration_glfixed_table_alloc(" + std::to_string(points) + ") failed");
+    nodes_.resize(static_cast<std::size_t>(points));
+    weights_.resize(static_cast<std::size_t>(points));
+    for (std::size_t i = 0; i < nodes_.size(); ++i) {
+      gsl_integration_glfixed_point(-1.0, 1.0, i, &nodes_[i], &weights_[i], table.get());
+    }
+  }
+  const std::vector<double>& nodes() const { return nodes_; }
+  const std::vector<double>& weights() const { return weights_; }
+
+ private:
+  std::vector<double> nodes_, weights_;
+};
+
+struct Site {
+  double x, y, h;
+  int owner;  // the heap this site (or periodic image) belongs to
+};
+
+std::vector<Site> sites_of(const std::vector<Cone>& cones, const ConeModel& model) {
+  std::vector<Site> sites;
+  const int n = static_cast<int>(cones.size());
+  for (int i = 0; i < n; ++i) sites.push_back({cones[i].x, cones[i].y, cones[i].h, i});
+  if (model.bc == BoxBoundary::periodic) {
+    for (int sx = -1; sx <= 1; ++sx) {
+      for (int sy = -1; sy <= 1; ++sy) {
+        if (sx == 0 && sy == 0) continue;
+        for (int i = 0; i < n; ++i) sites.push_back({cones[i].x + sx * model.L, cones[i].y + sy * model.L, cones[i].h, i});
+      }
+    }
+  }
+  return sites;
+}
+
+// A boundary curve in the variable t = tan(psi / 2), psi = theta - phi, in which rho, cos(theta),
+// sin(theta) and d(theta)/dt are rational: the quadrature then needs no trigonometric function per
+// node. Inside a curve's domain |psi| < pi, so t is finite.
+struct RationalCurve {
+  double P, Q, R, cos_phi, sin_phi;
+
+  explicit RationalCurve(const BoundaryCurve& c) : P(c.P), Q(c.Q), R(c.R), cos_phi(std::cos(c.phi)), sin_phi(std::sin(c.phi)) {}
+
+  struct Point {
+    double rho, cos_theta, sin_theta, dtheta_dt;
+  };
+
+  Point at(double t) const {
+    const double t2 = t * t, one_plus = 1.0 + t2;
+    const double cos_psi = (1.0 - t2) / one_plus, sin_psi = 2.0 * t / one_plus;
+    return {P * one_plus / ((R + Q) + (R - Q) * t2), cos_psi * cos_phi - sin_psi * sin_phi,
+            sin_psi * cos_phi + cos_psi * sin_phi, 2.0 / one_plus};
+  }
+};
+
+double rule_area(const RationalCurve& curve, double a, double b, const GaussLegendre& rule) {
+  double sum = 0.0;
+  for (std::size_t q = 0; q < rule.nodes().size(); ++q) {
+    const auto p = curve.at(0.5 * (a + b) + 0.5 * (b - a) * rule.nodes()[q]);
+    sum += rule.weights()[q] * 0.5 * p.rho * p.rho * p.dtheta_dt;
+  }
+  return 0.5 * (b - a) * sum;
+}
+
+// Subintervals of [a, b] (in t) on which the rule integrates the curve's area element to
+// `tolerance`: an interval is halved until the rule on it and on its halves agree (the halves' error
+// is then far smaller). Needed where an arc ends near its curve's pole (a wide wall arc, a nearly
+// straight bisector), which slows Gauss-Legendre's convergence.
+std::vector<std::pair<double, double>> smooth_partition(const RationalCurve& curve, double a, double b,
+                                                        const GaussLegendre& rule, double tolerance) {
+  std::vector<std::pair<double, double>> accepted, pending{{a, b}};
+  while (!pending.empty()) {
+    const auto [lo, hi] = pending.back();
+    pending.pop_back();
+    const double mid = 0.5 * (lo + hi);
+    const double whole = rule_area(curve, lo, hi, rule), halves = rule_area(curve, lo, mid, rule) + rule_area(curve, mid, hi, rule);
+    if (std::abs(whole - halves) <= tolerance + rounding_tolerance * std::abs(halves) || hi - lo < min_partition_width) {
+      accepted.emplace_back(lo, mid);
+      accepted.emplace_back(mid, hi);
+    } else {
+      pending.emplace_back(mid, hi);
+      pending.emplace_back(lo, mid);
+    }
+  }
+  return accepted;
+}
+
+// psi = theta - phi of an arc start, in (-pi, pi].
+double relative_angle(double theta, double phi) {
+  double psi = std::remainder(theta - phi, 2.0 * pi);
+  if (psi <= -pi) psi += 2.0 * pi;
+  return psi;
+}
+
+void integrate_cell(int i, const std::vector<Site>& sites, const std::vector<int>& candidates, const ConeModel& model,
+                    const GaussLegendre& rule, double area_tolerance, CellIntegrals& cell) {
+  const Site& me = sites[static_cast<std::size_t>(i)];
+  const double s = model.tan_alpha, w = me.h / s;
+  std::vector<BoundaryCurve> curves;
+  for (int j : candidates) {
+    const Site& other = sites[static_cast<std::size_t>(j)];
+    const double dx = other.x - me.x, dy = other.y - me.y, delta = (other.h - me.h) / s;
+    if (std::hypot(dx, dy) <= -delta) continue;  // j lies under cone i
+    curves.push_back(neighbour_curve(dx, dy, delta, j));
+  }
+  std::vector<Arc> arcs = cell_arcs(curves, model.bc == BoxBoundary::walls);
+  if (model.bc == BoxBoundary::walls) {
+    // A wall matters only if the cell reaches it: interior cells are closed by their neighbours
+    // within a distance smaller than every wall's (most cells, and a third of the curve pairs).
+    const std::vector<BoundaryCurve> walls{wall_curve(me.x, pi), wall_curve(model.L - me.x, 0.0),
+                                           wall_curve(me.y, -0.5 * pi), wall_curve(model.L - me.y, 0.5 * pi)};
+    const double reach = arcs.empty() ? std::numeric_limits<double>::infinity() : largest_radius(curves, arcs);
+    bool added = false;
+    for (const BoundaryCurve& wall : walls) {
+      if (wall.P < reach) {
+        curves.push_back(wall);
+        added = true;
+      }
+    }
+    if (added) arcs = cell_arcs(curves);
+  }
+  std::map<int, double> neighbour_derivative;
+  const auto& nodes = rule.nodes();
+  const auto& weights = rule.weights();
+  for (const Arc& arc : arcs) {
+    const BoundaryCurve& curve = curves[static_cast<std::size_t>(arc.curve)];
+    std::vector<double> cuts{arc.theta0};
+    for (double t : radius_crossings(curve, w, arc.theta0, arc.theta1)) cuts.push_back(t);
+    cuts.push_back(arc.theta1);
+    const int owner = curve.neighbour >= 0 ? sites[static_cast<std::size_t>(curve.neighbour)].owner : -1;
+    if (owner >= 0) cell.neighbours.push_back(owner);
+    const RationalCurve rational(curve);
+    for (std::size_t piece = 0; piece + 1 < cuts.size(); ++piece) {
+      const bool below_floor = curve.rho(0.5 * (cuts[piece] + cuts[piece + 1])) > w;  // the cone is under the floor
+      const double psi0 = relative_angle(cuts[piece], curve.phi), psi1 = psi0 + (cuts[piece + 1] - cuts[piece]);
+      const double t0 = std::tan(0.5 * psi0), t1 = std::tan(0.5 * psi1);
+      for (const auto& [a, b] : smooth_partition(rational, t0, t1, rule, area_tolerance * (t1 - t0))) {
+        const double half = 0.5 * (b - a), centre = 0.5 * (a + b);
+        double boundary_term = 0.0;
+        for (std::size_t q = 0; q < nodes.size(); ++q) {
+          const auto p = rational.at(centre + half * nodes[q]);
+          const double weight = half * weights[q] * p.dtheta_dt;
+          const double rho = p.rho, rho2 = rho * rho, rho3 = rho2 * rho;
+          const double capped = below_floor ? w : rho;
+          cell.area += weight * 0.5 * rho2;
+          cell.Ic += weight * rho2 * p.cos_theta;
+          cell.Is += weight * rho2 * p.sin_theta;
+          cell.I3 += weight * rho3;
+          cell.volume += weight * (0.5 * me.h * rho2 - s * rho3 / 3.0);
+          cell.material += weight * (0.5 * me.h * capped * capped - s * capped * capped * capped / 3.0);
+          cell.dM_dh_self += weight * 0.5 * capped * capped;
+          if (owner >= 0 && !below_floor) {
+            boundary_term += weight * (me.h - s * rho) * rho2 * (rho + curve.delta) / (s * curve.P);
+          }
+        }
+        if (owner >= 0) {
+          cell.dM_dh_self += boundary_term;
+          neighbour_derivative[owner] -= boundary_term;
+        }
+      }
+    }
+  }
+  for (const auto& [heap, value] : neighbour_derivative) {
+    if (heap == me.owner) cell.dM_dh_self += value;  // a periodic image of itself moves with it
+    else cell.dM_dh_neighbours.emplace_back(heap, value);
+  }
+  std::sort(cell.neighbours.begin(), cell.neighbours.end());
+  cell.neighbours.erase(std::unique(cell.neighbours.begin(), cell.neighbours.end()), cell.neighbours.end());
+  cell.neighbours.erase(std::remove(cell.neighbours.begin(), cell.neighbours.end(), me.owner), cell.neighbours.end());
+}
+
+}  // namespace
+
+std::vector<CellIntegrals> cone_cells(const std::vector<Cone>& cones, const ConeModel& model, const CellOptions& options) {
+  if (options.quadrature_points < 1) {
+    throw InputError("quadrature points = " + std::to_string(options.quadrature_points) + ": need at least 1");
+  }
+  static thread_local std::map<int, GaussLegendre> rules;
+  const GaussLegendre& rule = rules.try_emplace(options.quadrature_points, options.quadrature_points).first->second;
+  const std::vector<Site> sites = sites_of(cones, model);
+  std::vector<WeightedSite> weighted;
+  for (const Site& site : sites) weighted.push_back({site.x, site.y, site.h / model.tan_alpha});
+  const NeighbourGraph graph = apollonius_neighbours(weighted);
+  std::vector<CellIntegrals> cells(cones.size());
+  for (std::size_t i = 0; i < cones.size(); ++i) {
+    if (graph.hidden[i]) {
+      cells[i].hidden = true;
+      continue;
+    }
+    integrate_cell(static_cast<int>(i), sites, graph.neighbours[i], model, rule,
+                   options.area_tolerance * model.L * model.L, cells[i]);
+  }
+  return cells;
+}
+
+std::pair<double, double> peak_velocity(const CellIntegrals& cell, double C) {
+  if (cell.hidden || !(cell.I3 > 0.0)) return {0.0, 0.0};
+  return {-C * cell.Ic / cell.I3, -C * cell.Is / cell.I3};
+}
+
+}  // namespace nvs::coarsen2d

@@ -1,0 +1,41 @@
+// The integrals over each cone's cell that drive the 2D model (thesis eq. 4.8-4.9; SPEC.md section 5),
+// in polar coordinates about the apex, over the arcs of cell_boundary.hpp:
+//     area = int r_v^2 / 2,  Ic = int r_v^2 cos,  Is = int r_v^2 sin,  I3 = int r_v^3,
+//     volume   = int (h r_v^2 / 2 - tan(alpha) r_v^3 / 3)            (signed: below the floor counts negative),
+//     material = the same with r_v capped at w = h / tan(alpha)     (what lies above the floor z = 0),
+// and the sparse derivatives of the material with respect to the heights, for the Newton solve of the
+// volume constraints: dM_i/dh_i = (area above the floor) + boundary terms, dM_i/dh_j = -boundary term,
+// with the boundary term int (h_i - tan(alpha) rho) rho d(rho)/dh_i over the arcs shared with j, where
+// d(rho)/dh_i = rho (rho + delta) / (tan(alpha) P) on the hyperbola of neighbour j. Each arc (split
+// where it crosses the floor circle rho = w) is a smooth conic piece, integrated by Gauss-Legendre
+// quadrature of a chosen order on an adaptive partition of the arc. The thesis prints the volume as int (h - r_v tan(alpha)) r_v^2 / 2,
+// which is the volume minus tan(alpha) I3 / 6; the expression above is the volume under the cone.
+#pragma once
+
+#include "coarsen2d/cone_landscape.hpp"
+
+#include <utility>
+#include <vector>
+
+namespace nvs::coarsen2d {
+
+struct CellIntegrals {
+  bool hidden = false;
+  double area = 0.0, Ic = 0.0, Is = 0.0, I3 = 0.0;
+  double volume = 0.0, material = 0.0;
+  double dM_dh_self = 0.0;
+  std::vector<std::pair<int, double>> dM_dh_neighbours;  // (heap, dM_i/dh_heap), heap != i
+  std::vector<int> neighbours;                           // heaps sharing a boundary inside the box, sorted
+};
+
+struct CellOptions {
+  int quadrature_points = 16;    // Gauss-Legendre points per arc piece
+  double area_tolerance = 1e-15; // per radian of arc, relative to L^2: arcs are halved until the rule meets it
+};
+
+std::vector<CellIntegrals> cone_cells(const std::vector<Cone>& cones, const ConeModel& model, const CellOptions& options = {});
+
+// Eq. 4.8-4.9: (dx/dt, dy/dt) = -C (Ic, Is) / I3; zero for a hidden heap.
+std::pair<double, double> peak_velocity(const CellIntegrals& cell, double C);
+
+}  // namespace nvs::coarsen2d

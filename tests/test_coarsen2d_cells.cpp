@@ -1,0 +1,204 @@
+// Cells of the 2D cone model (issue 3; thesis section 4.8, appendix B; SPEC.md section 5), each
+// against an independent value:
+// (1) 2, 3 and 7 cones placed by hand (some capped by the floor, one hidden): every cell integral
+//     against the brute-force ray-casting reference (tests/reference/cone_cells_reference) to 1e-8
+//     relative; areas summing to the box area and volumes to the volume under the envelope (the
+//     reference's Cartesian integration) to 1e-10;
+// (2) symmetric configurations do not move: a centred single heap; four equal heaps on a square
+//     lattice; equal heights give a straight valley (the bisector line), by symmetry;
+// (3) degenerate and extreme cases: a cone nearly hidden (1e-9 margin), cocircular apexes (CGAL's
+//     degenerate case), a cone at a wall and in a corner, N = 1, periodic boxes (areas sum to L^2);
+// (4) the material derivatives dM_i/dh_j against central finite differences of the material, and
+//     their column sums against the areas above the floor;
+// (5) heights from materials: solve_heights recovers the heights that produced the materials;
+// (6) bad input: apexes outside the box, duplicate apexes, non-positive heights, bad model values.
+#include "coarsen2d/cell_integrals.hpp"
+#include "coarsen2d/volume_constraint.hpp"
+#include "reference/cone_cells_reference.hpp"
+
+#include "common/error.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numbers>
+
+namespace {
+
+using namespace nvs::coarsen2d;
+
+double relative(double a, double b, double scale) { return std::abs(a - b) / scale; }
+
+void compare_with_brute_force(const std::vector<Cone>& cones, const ConeModel& model) {
+  std::vector<nvs::reference::BruteCone> brute_cones;
+  for (const auto& c : cones) brute_cones.push_back({c.x, c.y, c.h});
+  const auto brute = nvs::reference::brute_force_cells(brute_cones, model.L, model.tan_alpha, 1e-11);
+  const auto cells = cone_cells(cones, model);
+  double area = 0.0, volume = 0.0;
+  for (std::size_t i = 0; i < cones.size(); ++i) {
+    INFO("heap " << i);
+    REQUIRE(cells[i].hidden == brute[i].hidden);
+    if (cells[i].hidden) continue;
+    // Relative to each integral's natural scale (Ic and Is vanish by symmetry for some cells).
+    const double r = std::sqrt(brute[i].area);
+    CHECK(relative(cells[i].area, brute[i].area, brute[i].area) < 1e-8);
+    CHECK(relative(cells[i].Ic, brute[i].Ic, brute[i].area * r) < 1e-8);
+    CHECK(relative(cells[i].Is, brute[i].Is, brute[i].area * r) < 1e-8);
+    CHECK(relative(cells[i].I3, brute[i].I3, brute[i].I3) < 1e-8);
+    CHECK(relative(cells[i].volume, brute[i].volume, std::abs(brute[i].volume) + brute[i].area * cones[i].h) < 1e-8);
+    CHECK(relative(cells[i].material, brute[i].material, brute[i].material) < 1e-8);
+    area += cells[i].area;
+    volume += cells[i].volume;
+  }
+  CHECK(std::abs(area - model.L * model.L) < 1e-10 * model.L * model.L);
+  const double envelope = nvs::reference::brute_force_envelope_volume(brute_cones, model.L, model.tan_alpha, 1e-12);
+  CHECK(std::abs(volume - envelope) < 1e-10 * std::abs(envelope));
+}
+
+}  // namespace
+
+TEST_CASE("coarsen2d cells: 2, 3 and 7 cones against brute-force ray casting", "[coarsen2d]") {
+  const ConeModel model;
+  SECTION("two cones") { compare_with_brute_force({{0.3, 0.45, 0.12}, {0.72, 0.6, 0.2}}, model); }
+  SECTION("three cones, one capped by the floor") {
+    compare_with_brute_force({{0.2, 0.2, 0.05}, {0.7, 0.3, 0.25}, {0.45, 0.8, 0.15}}, model);
+  }
+  SECTION("seven cones, one hidden") {
+    compare_with_brute_force({{0.2, 0.3, 0.15}, {0.7, 0.6, 0.2}, {0.5, 0.8, 0.12}, {0.8, 0.2, 0.1}, {0.4, 0.45, 0.18},
+                              {0.15, 0.8, 0.11}, {0.62, 0.56, 0.05}},
+                             model);
+  }
+  SECTION("a cone at a wall and one in a corner") {
+    compare_with_brute_force({{0.0, 0.4, 0.15}, {1.0, 1.0, 0.2}, {0.55, 0.5, 0.12}}, model);
+  }
+}
+
+TEST_CASE("coarsen2d cells: symmetric configurations do not move", "[coarsen2d]") {
+  const ConeModel model;
+  const auto single = cone_cells({{0.5, 0.5, 0.2}}, model);
+  const auto [vx, vy] = peak_velocity(single[0], model.C);
+  CHECK(std::abs(vx) < 1e-14);
+  CHECK(std::abs(vy) < 1e-14);
+  CHECK(single[0].area == Approx(1.0).epsilon(1e-14));
+  // I3 of the unit square seen from its centre: (sqrt 2 + ln(1 + sqrt 2)) / 2.
+  CHECK(single[0].I3 == Approx(0.5 * (std::sqrt(2.0) + std::log(1.0 + std::sqrt(2.0)))).epsilon(1e-13));
+
+  const auto lattice = cone_cells({{0.25, 0.25, 0.1}, {0.75, 0.25, 0.1}, {0.25, 0.75, 0.1}, {0.75, 0.75, 0.1}}, model);
+  for (const auto& c : lattice) {
+    const auto [u, v] = peak_velocity(c, model.C);
+    CHECK(std::abs(u) < 1e-14);
+    CHECK(std::abs(v) < 1e-14);
+    CHECK(c.area == Approx(0.25).epsilon(1e-13));  // straight valleys along x = 1/2 and y = 1/2
+    CHECK(c.neighbours.size() == 2);               // the diagonal neighbour touches at the centre only
+  }
+}
+
+TEST_CASE("coarsen2d cells: degenerate and extreme configurations", "[coarsen2d]") {
+  const ConeModel model;
+  const double s = model.tan_alpha;
+  SECTION("a cone nearly hidden: apex 1e-9 above its neighbour's surface") {
+    const double d = 0.2, h_big = 0.25;
+    const std::vector<Cone> cones{{0.4, 0.5, h_big}, {0.4 + d, 0.5, h_big - s * d + 1e-9}};
+    const auto cells = cone_cells(cones, model);
+    REQUIRE(!cells[1].hidden);
+    CHECK(cells[0].area + cells[1].area == Approx(1.0).epsilon(1e-12));
+    CHECK(cells[1].area < 1e-3);
+    const auto hidden = cone_cells({{0.4, 0.5, h_big}, {0.4 + d, 0.5, h_big - s * d - 1e-9}}, model);
+    CHECK(hidden[1].hidden);
+    CHECK(hidden[0].area == Approx(1.0).epsilon(1e-14));
+  }
+  SECTION("cocircular apexes of equal weight (a degenerate Apollonius vertex)") {
+    std::vector<Cone> cones;
+    for (int k = 0; k < 6; ++k) {
+      const double a = k * std::numbers::pi / 3.0;
+      cones.push_back({0.5 + 0.3 * std::cos(a), 0.5 + 0.3 * std::sin(a), 0.1});
+    }
+    cones.push_back({0.5, 0.5, 0.1});
+    compare_with_brute_force(cones, model);
+  }
+  SECTION("periodic boxes: areas and volumes add up, a lattice does not move") {
+    ConeModel periodic = model;
+    periodic.bc = BoxBoundary::periodic;
+    const auto cells = cone_cells({{0.2, 0.3, 0.15}, {0.7, 0.6, 0.2}, {0.5, 0.8, 0.12}, {0.9, 0.1, 0.1}}, periodic);
+    double area = 0.0;
+    for (const auto& c : cells) area += c.area;
+    CHECK(area == Approx(1.0).epsilon(1e-12));
+    const auto lattice = cone_cells({{0.25, 0.25, 0.1}, {0.75, 0.25, 0.1}, {0.25, 0.75, 0.1}, {0.75, 0.75, 0.1}}, periodic);
+    for (const auto& c : lattice) {
+      CHECK(std::hypot(c.Ic, c.Is) < 1e-14);
+      CHECK(c.area == Approx(0.25).epsilon(1e-13));
+    }
+  }
+}
+
+TEST_CASE("coarsen2d cells: material derivatives against finite differences", "[coarsen2d]") {
+  const ConeModel model;
+  // Every heap visible; the one at (0.15, 0.85) reaches the floor inside its cell (capped material).
+  const std::vector<Cone> cones{{0.2, 0.3, 0.15}, {0.7, 0.6, 0.2}, {0.5, 0.8, 0.12}, {0.85, 0.15, 0.12}, {0.4, 0.45, 0.18},
+                                {0.15, 0.85, 0.05}};
+  const auto cells = cone_cells(cones, model);
+  for (const auto& c : cells) REQUIRE(!c.hidden);
+  CHECK(cells[5].material > cells[5].volume + 1e-6);  // the floor cuts off a negative part of the volume
+  const double step = 1e-6;
+  for (std::size_t j = 0; j < cones.size(); ++j) {
+    auto up = cones, down = cones;
+    up[j].h += step;
+    down[j].h -= step;
+    const auto cu = cone_cells(up, model), cd = cone_cells(down, model);
+    double column = 0.0;
+    for (std::size_t i = 0; i < cones.size(); ++i) {
+      const double fd = (cu[i].material - cd[i].material) / (2.0 * step);
+      double analytic = i == j ? cells[i].dM_dh_self : 0.0;
+      for (const auto& [k, value] : cells[i].dM_dh_neighbours) {
+        if (static_cast<std::size_t>(k) == j) analytic = value;
+      }
+      INFO("dM_" << i << "/dh_" << j);
+      CHECK(std::abs(analytic - fd) < 1e-7 * cells[j].dM_dh_self);
+      column += analytic;
+    }
+    // The whole landscape's material gains the area where heap j is on top and above the floor: its
+    // cell area when no part of the cell lies under the floor (material = signed volume).
+    if (std::abs(cells[j].material - cells[j].volume) < 1e-15) CHECK(column == Approx(cells[j].area).epsilon(1e-10));
+    else CHECK(column < cells[j].area);
+  }
+}
+
+TEST_CASE("coarsen2d heights: Newton recovers the heights from the materials", "[coarsen2d]") {
+  const ConeModel model;
+  const std::vector<Cone> truth{{0.2, 0.3, 0.15}, {0.7, 0.6, 0.2}, {0.5, 0.8, 0.12}, {0.85, 0.15, 0.12}, {0.4, 0.45, 0.18},
+                                {0.15, 0.85, 0.05}};
+  std::vector<double> materials;
+  for (const auto& c : cone_cells(truth, model)) materials.push_back(c.material);
+  std::vector<Cone> guess = truth;
+  for (auto& c : guess) c.h *= 1.1;
+  const HeightSolve solved = solve_heights(guess, materials, model, {});
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    CHECK(guess[i].h == Approx(truth[i].h).epsilon(1e-11));
+    CHECK(solved.cells[i].material == Approx(materials[i]).epsilon(1e-11));
+  }
+  CHECK(solved.iterations < 10);
+}
+
+TEST_CASE("coarsen2d cells: bad input is refused with the value named", "[coarsen2d][input]") {
+  const ConeModel model;
+  auto refused = [&](const std::vector<Cone>& cones, const std::string& text) {
+    INFO(text);
+    try {
+      validate_cones(cones, model, "init.csv", {2, 3});
+      FAIL("accepted");
+    } catch (const nvs::InputError& e) {
+      CHECK(std::string(e.what()).find(text) != std::string::npos);
+    }
+  };
+  refused({{0.5, 0.5, 0.1}, {1.2, 0.5, 0.1}}, "init.csv:3");
+  refused({{0.5, 0.5, 0.1}, {1.2, 0.5, 0.1}}, "outside the box");
+  refused({{0.5, 0.5, 0.1}, {0.5, 0.5, 0.2}}, "duplicates");
+  refused({{0.5, 0.5, 0.1}, {0.4, 0.5, -0.2}}, "h = -0.2");
+  refused({{0.5, NAN, 0.1}, {0.4, 0.5, 0.2}}, "finite");
+  ConeModel bad = model;
+  bad.L = 0.0;
+  CHECK_THROWS_AS(validate_model(bad, ""), nvs::InputError);
+  bad = model;
+  bad.tan_alpha = -1.0;
+  CHECK_THROWS_AS(validate_model(bad, ""), nvs::InputError);
+}
