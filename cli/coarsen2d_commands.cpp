@@ -1,8 +1,12 @@
-// `nvs coarsen2d ...`: the 2D cone model of thesis section 4.8 (SPEC.md section 5). Verb: cells (the
-// additively weighted Voronoi cells of a set of cones and the integrals that drive eq. 4.8-4.9).
+// `nvs coarsen2d ...`: the 2D cone model of thesis section 4.8 (SPEC.md section 5). Verbs: cells (the
+// additively weighted Voronoi cells of a set of cones and the integrals that drive eq. 4.8-4.9), run
+// (one realisation and its merge events).
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
 #include "coarsen2d/cell_integrals.hpp"
+#include "coarsen2d/cone_dynamics.hpp"
+#include "coarsen2d/initial_cones.hpp"
+#include "common/atomic_file.hpp"
 #include "common/csv_table.hpp"
 
 #include <chrono>
@@ -75,12 +79,93 @@ void add_cells(CLI::App& group) {
   });
 }
 
+void add_run(CLI::App& group) {
+  struct Options {
+    ModelOptions model;
+    RunOptions run;
+    std::string init, layout = "grid", events_out, trajectory_out;
+    int heaps = 0;
+    long long seed = -1;
+    double every = 0.0;
+    bool json = false;
+  };
+  auto o = std::make_shared<Options>();
+  auto* verb = group.add_subcommand("run", "integrate one realisation and report its merge events");
+  auto* init = verb->add_option("--init", o->init, "CSV with header x,y,h, one row per heap (the row is its id)");
+  auto* heaps = verb->add_option("--heaps", o->heaps, "number of heaps N0 of a drawn initial state");
+  auto* seed = verb->add_option("--seed", o->seed, "seed of the drawn initial state (realisation 0 of that seed)");
+  verb->add_option("--layout", o->layout, "grid (the thesis's perturbed grid; N0 a square) or random")->capture_default_str();
+  init->excludes(heaps);
+  heaps->needs(seed);
+  add_model_options(verb, o->model);
+  verb->add_option("--rtol", o->run.rtol, "integrator relative tolerance")->capture_default_str();
+  verb->add_option("--t-end", o->run.t_end, "stop at this time (default: until the landscape is static)");
+  verb->add_option("--events", o->events_out, "write events CSV time,n_before,heap,into");
+  auto* trajectory = verb->add_option("--trajectory", o->trajectory_out,
+                                      "write apexes CSV t,heap,x,y,h at the first step past each multiple of --every");
+  auto* every = verb->add_option("--every", o->every, "trajectory output interval");
+  trajectory->needs(every);
+  verb->add_flag("--json", o->json, "print the result as one JSON object");
+  verb->callback([o] {
+    const ConeModel model = model_from(o->model);
+    require_positive(o->run.rtol, "--rtol");
+    if (!o->trajectory_out.empty()) require_positive(o->every, "--every");
+    std::vector<Cone> cones;
+    if (!o->init.empty()) {
+      cones = read_cones(o->init, model);
+    } else if (o->heaps != 0) {
+      if (o->seed < 0) throw InputError("--seed = " + std::to_string(o->seed) + ": must be non-negative");
+      cones = initial_cones(o->heaps, parse_layout(o->layout, "--layout"), static_cast<std::uint64_t>(o->seed), 0, model);
+    } else {
+      throw InputError("give an initial state: --init FILE, or --heaps N --seed S");
+    }
+    CsvText trajectory_csv({"t", "heap", "x", "y", "h"});
+    double next_output = 0.0;
+    StepObserver observer;
+    if (!o->trajectory_out.empty()) {
+      observer = [&](double t, const std::vector<HeapState>& state) {
+        if (t < next_output) return;
+        for (const auto& h : state) {
+          trajectory_csv << t << static_cast<long long>(h.id) << h.cone.x << h.cone.y << h.cone.h;
+          trajectory_csv.end_row();
+        }
+        while (next_output <= t) next_output += o->every;
+      };
+    }
+    const RunResult result = simulate_cones(cones, model, o->run, observer);
+    CsvText events_csv({"time", "n_before", "heap", "into"});
+    nlohmann::json events = nlohmann::json::array();
+    for (const auto& e : result.events) {
+      events_csv << e.time << static_cast<long long>(e.n_before) << static_cast<long long>(e.heap)
+                 << static_cast<long long>(e.into);
+      events_csv.end_row();
+      events.push_back({{"time", e.time}, {"n_before", e.n_before}, {"heap", e.heap}, {"into", e.into}});
+    }
+    if (!o->events_out.empty()) write_file_atomically(o->events_out, events_csv.text());
+    if (!o->trajectory_out.empty()) write_file_atomically(o->trajectory_out, trajectory_csv.text());
+    nlohmann::json final_heaps = nlohmann::json::array();
+    for (const auto& h : result.final_heaps) {
+      final_heaps.push_back({{"id", h.id}, {"x", h.cone.x}, {"y", h.cone.y}, {"h", h.cone.h}, {"material", h.material}});
+    }
+    nlohmann::json j{{"events", events}, {"final_heaps", final_heaps}, {"t_final", result.t_final},
+                     {"heaps_initial", cones.size()}, {"steps", result.steps}, {"rhs_evaluations", result.rhs_evaluations},
+                     {"newton_iterations", result.newton_iterations}, {"max_material_drift", result.max_material_drift},
+                     {"rtol", o->run.rtol}, {"merge_distance", o->run.merge_distance}, {"wall_time_s", result.wall_time_s},
+                     {"box", model.L}, {"bc", to_string(model.bc)}, {"tan_alpha", model.tan_alpha}, {"C", model.C}};
+    std::ostringstream text;
+    text << cones.size() << " heaps -> " << result.final_heaps.size() << " at t = " << result.t_final << " ("
+         << result.events.size() << " merges, " << result.wall_time_s << " s)\n";
+    report(o->json, j, text.str());
+  });
+}
+
 }  // namespace
 
 void add_coarsen2d_commands(CLI::App& app) {
   auto* group = app.add_subcommand("coarsen2d", "2D cone coarsening model (thesis section 4.8): cells on CGAL's Apollonius graph");
   group->require_subcommand(1);
   add_cells(*group);
+  add_run(*group);
 }
 
 }  // namespace nvs::cli

@@ -18,8 +18,7 @@ namespace nvs::coarsen2d {
 namespace {
 
 constexpr double pi = std::numbers::pi;
-constexpr double min_partition_width = 1e-9;  // radians; below this the arc's contribution is negligible
-constexpr double rounding_tolerance = 1e-14;   // relative: the two estimates cannot agree better than this
+constexpr double min_partition_width = 1e-12;  // in t; below this an interval's contribution is negligible
 
 // Gauss-Legendre nodes and weights on [-1, 1] from GSL, computed once per order.
 class GaussLegendre {
@@ -81,31 +80,30 @@ struct RationalCurve {
   }
 };
 
-double rule_area(const RationalCurve& curve, double a, double b, const GaussLegendre& rule) {
-  double sum = 0.0;
-  for (std::size_t q = 0; q < rule.nodes().size(); ++q) {
-    const auto p = curve.at(0.5 * (a + b) + 0.5 * (b - a) * rule.nodes()[q]);
-    sum += rule.weights()[q] * 0.5 * p.rho * p.rho * p.dtheta_dt;
-  }
-  return 0.5 * (b - a) * sum;
-}
-
-// Subintervals of [a, b] (in t) on which the rule integrates the curve's area element to
-// `tolerance`: an interval is halved until the rule on it and on its halves agree (the halves' error
-// is then far smaller). Needed where an arc ends near its curve's pole (a wide wall arc, a nearly
-// straight bisector), which slows Gauss-Legendre's convergence.
-std::vector<std::pair<double, double>> smooth_partition(const RationalCurve& curve, double a, double b,
-                                                        const GaussLegendre& rule, double tolerance) {
+// Subintervals of [a, b] (in t) on which an n-point Gauss-Legendre rule integrates the arc's
+// integrands to relative `tolerance`. They are rational in t with poles (of order up to 4) at
+// t = +-t_pole, where the curve's denominator vanishes; the rule's error on an interval falls like
+// r^(-2n), r the Bernstein-ellipse parameter of the pole seen from that interval. Intervals are halved
+// until r reaches tolerance^(-1/(2n)): no function is evaluated to decide.
+std::vector<std::pair<double, double>> smooth_partition(const RationalCurve& curve, double a, double b, int points,
+                                                        double tolerance) {
+  const double t_pole = std::sqrt((curve.R + curve.Q) / (curve.Q - curve.R));
+  const double needed = std::pow(tolerance, -0.5 / points);
+  auto resolved = [&](double lo, double hi) {
+    for (double pole : {t_pole, -t_pole}) {
+      const double z = std::abs((2.0 * pole - lo - hi) / (hi - lo));
+      if (z + std::sqrt(std::max(z * z - 1.0, 0.0)) < needed) return false;
+    }
+    return true;
+  };
   std::vector<std::pair<double, double>> accepted, pending{{a, b}};
   while (!pending.empty()) {
     const auto [lo, hi] = pending.back();
     pending.pop_back();
-    const double mid = 0.5 * (lo + hi);
-    const double whole = rule_area(curve, lo, hi, rule), halves = rule_area(curve, lo, mid, rule) + rule_area(curve, mid, hi, rule);
-    if (std::abs(whole - halves) <= tolerance + rounding_tolerance * std::abs(halves) || hi - lo < min_partition_width) {
-      accepted.emplace_back(lo, mid);
-      accepted.emplace_back(mid, hi);
+    if (resolved(lo, hi) || hi - lo < min_partition_width) {
+      accepted.emplace_back(lo, hi);
     } else {
+      const double mid = 0.5 * (lo + hi);
       pending.emplace_back(mid, hi);
       pending.emplace_back(lo, mid);
     }
@@ -121,7 +119,7 @@ double relative_angle(double theta, double phi) {
 }
 
 void integrate_cell(int i, const std::vector<Site>& sites, const std::vector<int>& candidates, const ConeModel& model,
-                    const GaussLegendre& rule, double area_tolerance, CellIntegrals& cell) {
+                    const GaussLegendre& rule, double quadrature_tolerance, CellIntegrals& cell) {
   const Site& me = sites[static_cast<std::size_t>(i)];
   const double s = model.tan_alpha, w = me.h / s;
   std::vector<BoundaryCurve> curves;
@@ -162,7 +160,7 @@ void integrate_cell(int i, const std::vector<Site>& sites, const std::vector<int
       const bool below_floor = curve.rho(0.5 * (cuts[piece] + cuts[piece + 1])) > w;  // the cone is under the floor
       const double psi0 = relative_angle(cuts[piece], curve.phi), psi1 = psi0 + (cuts[piece + 1] - cuts[piece]);
       const double t0 = std::tan(0.5 * psi0), t1 = std::tan(0.5 * psi1);
-      for (const auto& [a, b] : smooth_partition(rational, t0, t1, rule, area_tolerance * (t1 - t0))) {
+      for (const auto& [a, b] : smooth_partition(rational, t0, t1, static_cast<int>(nodes.size()), quadrature_tolerance)) {
         const double half = 0.5 * (b - a), centre = 0.5 * (a + b);
         double boundary_term = 0.0;
         for (std::size_t q = 0; q < nodes.size(); ++q) {
@@ -216,7 +214,7 @@ std::vector<CellIntegrals> cone_cells(const std::vector<Cone>& cones, const Cone
       continue;
     }
     integrate_cell(static_cast<int>(i), sites, graph.neighbours[i], model, rule,
-                   options.area_tolerance * model.L * model.L, cells[i]);
+                   options.quadrature_tolerance, cells[i]);
   }
   return cells;
 }

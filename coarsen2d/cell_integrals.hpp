@@ -8,7 +8,7 @@
 // with the boundary term int (h_i - tan(alpha) rho) rho d(rho)/dh_i over the arcs shared with j, where
 // d(rho)/dh_i = rho (rho + delta) / (tan(alpha) P) on the hyperbola of neighbour j. Each arc (split
 // where it crosses the floor circle rho = w) is a smooth conic piece, integrated by Gauss-Legendre
-// quadrature of a chosen order on an adaptive partition of the arc. The thesis prints the volume as int (h - r_v tan(alpha)) r_v^2 / 2,
+// quadrature of a chosen order on a partition of the arc set by the distance to the curve's pole. The thesis prints the volume as int (h - r_v tan(alpha)) r_v^2 / 2,
 // which is the volume minus tan(alpha) I3 / 6; the expression above is the volume under the cone.
 #pragma once
 
@@ -29,8 +29,8 @@ struct CellIntegrals {
 };
 
 struct CellOptions {
-  int quadrature_points = 16;    // Gauss-Legendre points per arc piece
-  double area_tolerance = 1e-15; // per radian of arc, relative to L^2: arcs are halved until the rule meets it
+  int quadrature_points = 16;           // Gauss-Legendre points per arc piece
+  double quadrature_tolerance = 1e-15;  // relative; arcs are halved until the rule's error bound meets it
 };
 
 std::vector<CellIntegrals> cone_cells(const std::vector<Cone>& cones, const ConeModel& model, const CellOptions& options = {});

@@ -1,0 +1,247 @@
+#include "coarsen2d/cone_dynamics.hpp"
+
+#include "coarsen2d/volume_constraint.hpp"
+#include "common/error.hpp"
+#include "common/number_format.hpp"
+#include "common/sundials_support.hpp"
+
+#include <cvode/cvode.h>
+#include <sundials/sundials_nonlinearsolver.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+
+namespace nvs::coarsen2d {
+
+namespace {
+
+constexpr long max_steps_per_interval = 10'000'000;
+constexpr double first_step_fraction = 1e-4;  // of the heaps' time scale
+constexpr double max_step_fraction = 0.1;     // steps beyond this would jump past neighbours' approach
+
+class Interval {
+ public:
+  Interval(std::vector<HeapState>& heaps, const ConeModel& model, const RunOptions& options)
+      : heaps_(heaps), model_(model), options_(options) {}
+
+  // Velocities of the current heaps at apex positions y (2 per heap); updates heights and cells.
+  void velocities(const double* y, double* dy) {
+    cones_.resize(heaps_.size());
+    materials_.resize(heaps_.size());
+    for (std::size_t i = 0; i < heaps_.size(); ++i) {
+      cones_[i] = heaps_[i].cone;
+      cones_[i].x = std::clamp(y[2 * i], 0.0, model_.L);
+      cones_[i].y = std::clamp(y[2 * i + 1], 0.0, model_.L);
+      materials_[i] = heaps_[i].material;
+    }
+    const HeightSolve solve = solve_heights(cones_, materials_, model_, options_.cells);
+    newton_iterations_ += solve.iterations;
+    cells_ = solve.cells;
+    for (std::size_t i = 0; i < heaps_.size(); ++i) {
+      heaps_[i].cone.h = cones_[i].h;  // warm start of the next solve
+      const auto [vx, vy] = peak_velocity(cells_[i], model_.C);
+      dy[2 * i] = heaps_[i].on_wall_x ? 0.0 : vx;
+      dy[2 * i + 1] = heaps_[i].on_wall_y ? 0.0 : vy;
+    }
+  }
+
+  // Roots: per heap, nearest neighbour distance minus the merge distance; then its distance to the
+  // nearest wall it is not yet pinned to.
+  void roots(const double* y, double* g) const {
+    const std::size_t n = heaps_.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      double nearest = model_.L;
+      if (i < cells_.size()) {
+        for (int j : cells_[i].neighbours) {
+          nearest = std::min(nearest, std::hypot(y[2 * i] - y[2 * j], y[2 * i + 1] - y[2 * j + 1]));
+        }
+      }
+      g[i] = nearest - options_.merge_distance * model_.L;
+      double wall = model_.L;
+      if (model_.bc == BoxBoundary::walls) {
+        if (!heaps_[i].on_wall_x) wall = std::min({wall, y[2 * i], model_.L - y[2 * i]});
+        if (!heaps_[i].on_wall_y) wall = std::min({wall, y[2 * i + 1], model_.L - y[2 * i + 1]});
+      }
+      g[n + i] = wall;
+    }
+  }
+
+  long long newton_iterations() const { return newton_iterations_; }
+  const std::vector<CellIntegrals>& cells() const { return cells_; }
+  std::size_t size() const { return heaps_.size(); }
+  std::string last_failure;  // why the last right-hand side could not be evaluated
+
+ private:
+  std::vector<HeapState>& heaps_;
+  const ConeModel& model_;
+  const RunOptions& options_;
+  std::vector<Cone> cones_;
+  std::vector<double> materials_;
+  std::vector<CellIntegrals> cells_;
+  long long newton_iterations_ = 0;
+};
+
+// Rate at which the distance between apexes i and j falls, from their velocities at y.
+double closing_speed_of(Interval& interval, const double* y, std::size_t i, std::size_t j) {
+  std::vector<double> dy(interval.size() * 2);
+  interval.velocities(y, dy.data());
+  const double dx = y[2 * j] - y[2 * i], dyy = y[2 * j + 1] - y[2 * i + 1], d = std::hypot(dx, dyy);
+  if (!(d > 0.0)) return 0.0;
+  return -((dy[2 * j] - dy[2 * i]) * dx + (dy[2 * j + 1] - dy[2 * i + 1]) * dyy) / d;
+}
+
+int rhs_callback(sunrealtype, N_Vector y, N_Vector dy, void* user) {
+  try {
+    static_cast<Interval*>(user)->velocities(N_VGetArrayPointer(y), N_VGetArrayPointer(dy));
+    return 0;
+  } catch (const SolverError& e) {
+    static_cast<Interval*>(user)->last_failure = e.what();
+    return 1;  // recoverable: CVODE retries with a smaller step
+  }
+}
+
+int root_callback(sunrealtype, N_Vector y, sunrealtype* g, void* user) {
+  static_cast<Interval*>(user)->roots(N_VGetArrayPointer(y), g);
+  return 0;
+}
+
+std::vector<HeapState> initial_heaps(const std::vector<Cone>& initial, const ConeModel& model, const CellOptions& cells) {
+  const auto integrals = cone_cells(initial, model, cells);
+  std::vector<HeapState> heaps;
+  for (std::size_t i = 0; i < initial.size(); ++i) {
+    if (integrals[i].hidden || !(integrals[i].material > 0.0)) {
+      throw InputError("heap " + std::to_string(i) + " at (" + format_double(initial[i].x) + ", " +
+                       format_double(initial[i].y) + ") is hidden under a neighbour or has no material above the floor");
+    }
+    HeapState h;
+    h.id = static_cast<int>(i);
+    h.cone = initial[i];
+    h.material = integrals[i].material;
+    if (model.bc == BoxBoundary::walls) {
+      h.on_wall_x = initial[i].x == 0.0 || initial[i].x == model.L;
+      h.on_wall_y = initial[i].y == 0.0 || initial[i].y == model.L;
+    }
+    heaps.push_back(h);
+  }
+  return heaps;
+}
+
+}  // namespace
+
+RunResult simulate_cones(const std::vector<Cone>& initial, const ConeModel& model, const RunOptions& options,
+                         const StepObserver& observer) {
+  const auto start = std::chrono::steady_clock::now();
+  RunResult result;
+  std::vector<HeapState> heaps = initial_heaps(initial, model, options.cells);
+  double t = 0.0;
+  SundialsContext context;
+  auto all_pinned = [&] {
+    return std::all_of(heaps.begin(), heaps.end(), [](const HeapState& h) { return h.on_wall_x && h.on_wall_y; });
+  };
+  // Heaps pinned in corners cannot move: the landscape is then static and the run ends.
+  while (heaps.size() > 1 && t < options.t_end && !all_pinned()) {
+    const std::size_t n = heaps.size();
+    Interval interval(heaps, model, options);
+    SerialVector y(2 * n, context.get());
+    for (std::size_t i = 0; i < n; ++i) {
+      y.data()[2 * i] = heaps[i].cone.x;
+      y.data()[2 * i + 1] = heaps[i].cone.y;
+    }
+    void* memory = check_created(CVodeCreate(CV_ADAMS, context.get()), "CVodeCreate");
+    SUNNonlinearSolver fixed_point = check_created(SUNNonlinSol_FixedPoint(y.get(), 0, context.get()), "SUNNonlinSol_FixedPoint");
+    struct Guard {
+      void* m;
+      SUNNonlinearSolver s;
+      ~Guard() {
+        CVodeFree(&m);
+        SUNNonlinSolFree(s);
+      }
+    } guard{memory, fixed_point};
+    check_sundials(CVodeInit(memory, rhs_callback, t, y.get()), "CVodeInit");
+    check_sundials(CVodeSetNonlinearSolver(memory, fixed_point), "CVodeSetNonlinearSolver");
+    check_sundials(CVodeSetUserData(memory, &interval), "CVodeSetUserData");
+    check_sundials(CVodeSStolerances(memory, options.rtol, options.rtol * 1e-3 * model.L), "CVodeSStolerances");
+    check_sundials(CVodeSetMaxNumSteps(memory, max_steps_per_interval), "CVodeSetMaxNumSteps");
+    // Apexes move at ~C / (cell radius), so the heaps' time scale is ~ (cell radius)^2 / C.
+    const double time_scale = model.L * model.L / (static_cast<double>(n) * model.C);
+    check_sundials(CVodeSetInitStep(memory, first_step_fraction * time_scale), "CVodeSetInitStep");
+    check_sundials(CVodeSetMaxStep(memory, max_step_fraction * time_scale), "CVodeSetMaxStep");
+    check_sundials(CVodeRootInit(memory, static_cast<int>(2 * n), root_callback), "CVodeRootInit");
+    std::vector<int> direction(2 * n, -1);
+    check_sundials(CVodeSetRootDirection(memory, direction.data()), "CVodeSetRootDirection");
+    check_sundials(CVodeSetNoInactiveRootWarn(memory), "CVodeSetNoInactiveRootWarn");
+    if (std::isfinite(options.t_end)) check_sundials(CVodeSetStopTime(memory, options.t_end), "CVodeSetStopTime");
+    int flag = 0;
+    for (;;) {
+      const double target = std::isfinite(options.t_end) ? options.t_end : t + 1e30;
+      flag = CVode(memory, target, y.get(), &t, CV_ONE_STEP);
+      if (flag < 0) {
+        char* name = CVodeGetReturnFlagName(flag);
+        const std::string flag_name = name ? name : std::to_string(flag);
+        std::free(name);
+        throw SolverError("CVODE failed at t = " + format_double(t) + " with " + std::to_string(n) + " heaps (" + flag_name + ")" +
+                          (interval.last_failure.empty() ? "" : ": " + interval.last_failure));
+      }
+      std::vector<double> dy(2 * n);
+      interval.velocities(y.data(), dy.data());  // heights and cells at the step's end
+      for (std::size_t i = 0; i < n; ++i) {
+        heaps[i].cone.x = std::clamp(y.data()[2 * i], 0.0, model.L);
+        heaps[i].cone.y = std::clamp(y.data()[2 * i + 1], 0.0, model.L);
+      }
+      for (std::size_t i = 0; i < n; ++i) {
+        result.max_material_drift = std::max(
+            result.max_material_drift, std::abs(interval.cells()[i].material - heaps[i].material) / heaps[i].material);
+      }
+      if (observer) observer(t, heaps);
+      if (flag == CV_ROOT_RETURN || flag == CV_TSTOP_RETURN || t >= options.t_end) break;
+    }
+    long value = 0;
+    if (CVodeGetNumSteps(memory, &value) >= 0) result.steps += value;
+    if (CVodeGetNumRhsEvals(memory, &value) >= 0) result.rhs_evaluations += value;
+    result.newton_iterations += interval.newton_iterations();
+    if (flag != CV_ROOT_RETURN) break;
+    std::vector<int> found(2 * n, 0);
+    check_sundials(CVodeGetRootInfo(memory, found.data()), "CVodeGetRootInfo");
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!found[n + i]) continue;
+      HeapState& h = heaps[i];
+      if (h.cone.x <= model.L * options.merge_distance) h.cone.x = 0.0, h.on_wall_x = true;
+      if (h.cone.x >= model.L * (1.0 - options.merge_distance)) h.cone.x = model.L, h.on_wall_x = true;
+      if (h.cone.y <= model.L * options.merge_distance) h.cone.y = 0.0, h.on_wall_y = true;
+      if (h.cone.y >= model.L * (1.0 - options.merge_distance)) h.cone.y = model.L, h.on_wall_y = true;
+    }
+    // Merges: the closest neighbouring pair among the heaps whose root fired, one at a time.
+    std::size_t removed = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!found[i] || heaps[i].material < 0.0) continue;
+      std::size_t best = n;
+      double best_distance = INFINITY;
+      for (std::size_t j = 0; j < heaps.size(); ++j) {
+        if (j == i || heaps[j].material < 0.0) continue;
+        const double d = std::hypot(heaps[i].cone.x - heaps[j].cone.x, heaps[i].cone.y - heaps[j].cone.y);
+        if (d < best_distance) best_distance = d, best = j;
+      }
+      if (best == n || best_distance > 2.0 * options.merge_distance * model.L) continue;
+      const std::size_t lower = heaps[i].cone.h <= heaps[best].cone.h ? i : best, higher = lower == i ? best : i;
+      // The apexes close at a finite speed (measured: their distance falls linearly), so the meeting
+      // itself lies merge_distance / closing speed later; recording that removes the first-order
+      // error of stopping at merge_distance.
+      const double closing_speed = closing_speed_of(interval, y.data(), i, best);
+      const double meeting = closing_speed > 0.0 ? t + best_distance / closing_speed : t;
+      result.events.push_back({meeting, static_cast<int>(n - removed), heaps[lower].id, heaps[higher].id});
+      ++removed;
+      heaps[higher].material += heaps[lower].material;
+      heaps[lower].material = -1.0;  // marked for removal
+    }
+    heaps.erase(std::remove_if(heaps.begin(), heaps.end(), [](const HeapState& h) { return h.material < 0.0; }), heaps.end());
+  }
+  result.final_heaps = heaps;
+  result.t_final = t;
+  result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace nvs::coarsen2d

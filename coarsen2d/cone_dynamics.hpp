@@ -1,0 +1,64 @@
+// One realisation of the 2D coarsening model (thesis section 4.8; SPEC.md section 5):
+//   apexes move by eq. 4.8-4.9, dx_i/dt = -C Ic_i / I3_i, dy_i/dt = -C Is_i / I3_i;
+//   heights follow from each heap's material, held fixed between events (volume_constraint.hpp);
+//   integrated by SUNDIALS CVODE (Adams-Moulton, fixed-point iteration: one or two right-hand sides per
+//   step, each a height solve; a failed solve at a trial point is retried with a smaller step), with
+//   its root finding for events:
+//   - merge: two neighbouring apexes meet. Measured (docs/coarsen2d.md): a small heap approaching a
+//     larger one under a fixed material is pushed up until the two heights agree as the apexes meet,
+//     at a finite closing speed; it never becomes hidden. The event is the apex distance falling to
+//     merge_distance L (closer, the cell integrals lose digits to the cancellation in |d|^2 - delta^2);
+//     the merge time recorded is extrapolated to the meeting at the closing speed, and the lower heap
+//     joins the higher (materials summed, the higher's apex kept);
+//   - wall: an apex reaches a reflecting wall. A heap there is one with its mirror image, so its
+//     normal velocity is zero from then on (it may slide along the wall); a heap in a corner is fixed,
+//     and a run whose heaps are all in corners is static and ends.
+// Between events the number of unknowns is fixed; each event starts a fresh CVODE problem.
+#pragma once
+
+#include "coarsen2d/cell_integrals.hpp"
+
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace nvs::coarsen2d {
+
+struct RunOptions {
+  double rtol = 1e-8;                                    // CVODE relative tolerance (absolute: rtol 1e-3 L)
+  double t_end = std::numeric_limits<double>::infinity();  // stop here if heaps remain
+  double merge_distance = 1e-4;                          // apex distance of a merge, relative to L
+  CellOptions cells;
+};
+
+struct MergeEvent {
+  double time = 0.0;
+  int n_before = 0;
+  int heap = 0;  // id (row of the initial state) of the heap that disappears
+  int into = 0;  // id of the heap it joins
+};
+
+struct HeapState {
+  int id = 0;
+  Cone cone;
+  double material = 0.0;
+  bool on_wall_x = false, on_wall_y = false;  // pinned to a wall in x / y
+};
+
+struct RunResult {
+  std::vector<MergeEvent> events;
+  std::vector<HeapState> final_heaps;  // at t_end or after the last merge
+  double t_final = 0.0;
+  long long steps = 0, rhs_evaluations = 0, newton_iterations = 0;
+  double max_material_drift = 0.0;  // largest relative |M_i - M_i^0| seen at the integrator's steps
+  double wall_time_s = 0.0;
+};
+
+// Called at every accepted step with the time and the current heaps (for trajectories).
+using StepObserver = std::function<void(double t, const std::vector<HeapState>& heaps)>;
+
+RunResult simulate_cones(const std::vector<Cone>& initial, const ConeModel& model, const RunOptions& options,
+                         const StepObserver& observer = {});
+
+}  // namespace nvs::coarsen2d

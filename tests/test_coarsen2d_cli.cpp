@@ -1,0 +1,84 @@
+// The `nvs coarsen2d` command line (issue 3, "Command-line contract"), as a separate process:
+// (1) `cells --json` has the contract keys per heap, equal to the library's values, and the
+//     velocities are -C (Ic, Is) / I3;
+// (2) `run --events` writes the header time,n_before,heap,into and one row per JSON event;
+// (3) bad input exits 2 naming the file and line or the option: a wrong header, an apex outside the
+//     box, duplicate apexes, a non-positive or NaN height, a bad --bc, a grid with a non-square N0.
+#include "cli_sandbox.hpp"
+#include "coarsen2d/cell_integrals.hpp"
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+using namespace nvs::test;
+using nlohmann::json;
+
+}  // namespace
+
+TEST_CASE("coarsen2d CLI: cells and run follow the contract", "[coarsen2d][cli]") {
+  Sandbox box;
+  const fs::path init = box.write("three.csv", "x,y,h\n0.2,0.2,0.05\n0.7,0.3,0.25\n0.45,0.8,0.15\n");
+  const Outcome cells = box.nvs("coarsen2d cells --init " + quoted(init) + " --C 2 --json");
+  INFO(cells.err);
+  REQUIRE(cells.status == 0);
+  const json j = json::parse(cells.out);
+  REQUIRE(j["heaps"].size() == 3);
+  nvs::coarsen2d::ConeModel model;
+  model.C = 2.0;
+  const auto library = nvs::coarsen2d::cone_cells({{0.2, 0.2, 0.05}, {0.7, 0.3, 0.25}, {0.45, 0.8, 0.15}}, model);
+  for (std::size_t i = 0; i < 3; ++i) {
+    const json& h = j["heaps"][i];
+    for (const char* key : {"id", "hidden", "area", "volume", "material", "Ic", "Is", "I3", "vx", "vy", "neighbours"}) {
+      CHECK(h.contains(key));
+    }
+    CHECK(h["area"].get<double>() == library[i].area);
+    CHECK(h["material"].get<double>() == library[i].material);
+    CHECK(h["hidden"].get<bool>() == library[i].hidden);  // heap 0 lies under heap 1
+    if (!library[i].hidden) CHECK(h["vx"].get<double>() == Approx(-2.0 * library[i].Ic / library[i].I3).epsilon(1e-15));
+  }
+  CHECK(j.contains("wall_time_s"));
+
+  const fs::path events = box.dir / "events.csv";
+  const Outcome run = box.nvs("coarsen2d run --heaps 9 --seed 4 --events " + quoted(events) + " --json");
+  INFO(run.err);
+  REQUIRE(run.status == 0);
+  const json r = json::parse(run.out);
+  const auto rows = csv_rows(read_text(events));
+  REQUIRE(!rows.empty());
+  CHECK(rows[0] == std::vector<std::string>{"time", "n_before", "heap", "into"});
+  CHECK(rows.size() == r["events"].size() + 1);
+}
+
+TEST_CASE("coarsen2d CLI: bad input exits 2 and names the value", "[coarsen2d][cli][input]") {
+  Sandbox box;
+  auto cells = [&](const std::string& name, const std::string& text) {
+    const fs::path file = box.write(name, text);
+    return std::pair{box.nvs("coarsen2d cells --init " + quoted(file)), file.string()};
+  };
+  {
+    const auto [o, file] = cells("header.csv", "x,y\n0.5,0.5\n");
+    require_input_error(o, {file + ":1"});
+  }
+  {
+    const auto [o, file] = cells("outside.csv", "x,y,h\n0.5,0.5,0.1\n1.5,0.5,0.1\n");
+    require_input_error(o, {file + ":3", "outside the box"});
+  }
+  {
+    const auto [o, file] = cells("duplicate.csv", "x,y,h\n0.5,0.5,0.1\n0.5,0.5,0.2\n");
+    require_input_error(o, {file + ":3", "duplicates"});
+  }
+  {
+    const auto [o, file] = cells("negative.csv", "x,y,h\n0.5,0.5,-0.1\n");
+    require_input_error(o, {file + ":2", "h = -0.1"});
+  }
+  {
+    const auto [o, file] = cells("nan.csv", "x,y,h\n0.5,nan,0.1\n");
+    require_input_error(o, {file + ":2"});
+  }
+  require_input_error(box.nvs("coarsen2d cells --init " + quoted(box.dir / "absent.csv")), {"absent.csv"});
+  require_input_error(box.nvs("coarsen2d run --heaps 10 --seed 1"), {"--heaps = 10", "perfect square"});
+  require_input_error(box.nvs("coarsen2d run --heaps 9 --seed 1 --bc mirror"), {"--bc = mirror"});
+  require_input_error(box.nvs("coarsen2d run --heaps 9 --seed 1 --box 0"), {"--box = 0"});
+}

@@ -1,0 +1,91 @@
+// Dynamics of the 2D cone model (issue 3; thesis section 4.8; SPEC.md section 5):
+// (1) a small heap approaching a larger one merges at an apex meeting: the merge time recorded at
+//     merge distances 1e-3 L and 1e-4 L agrees to 1e-5 relative (the extrapolation to the meeting is
+//     second order), the heights agree at the meeting, and the material is conserved;
+// (2) material: conserved between merges to 1e-9 relative at every step, and in total through the
+//     merges of a 16-heap run (the final materials sum to the initial ones);
+// (3) symmetric states stay put: four equal heaps on a square lattice do not move, a single heap
+//     ends the run at once;
+// (4) the drawn initial states: perturbed grid and random layout inside the box, no cone hidden,
+//     the same for the same (seed, realisation) and different otherwise.
+#include "coarsen2d/cone_dynamics.hpp"
+#include "coarsen2d/initial_cones.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numeric>
+
+namespace {
+
+using namespace nvs::coarsen2d;
+
+}  // namespace
+
+TEST_CASE("coarsen2d run: a small heap meets a larger one", "[coarsen2d]") {
+  const ConeModel model;
+  const std::vector<Cone> pair{{0.4, 0.5, 0.10}, {0.6, 0.5, 0.14}};
+  RunOptions coarse, fine;
+  coarse.merge_distance = 1e-3;
+  fine.merge_distance = 1e-4;
+  const RunResult a = simulate_cones(pair, model, coarse), b = simulate_cones(pair, model, fine);
+  REQUIRE(a.events.size() == 1);
+  REQUIRE(b.events.size() == 1);
+  CHECK(b.events[0].heap == 0);  // the smaller heap joins the larger
+  CHECK(b.events[0].into == 1);
+  CHECK(std::abs(a.events[0].time - b.events[0].time) < 1e-5 * b.events[0].time);
+  CHECK(b.max_material_drift < 1e-9);
+  REQUIRE(b.final_heaps.size() == 1);
+  const double total = cone_cells(pair, model)[0].material + cone_cells(pair, model)[1].material;
+  CHECK(b.final_heaps[0].material == Approx(total).epsilon(1e-14));
+}
+
+TEST_CASE("coarsen2d run: material is conserved between and through merges", "[coarsen2d]") {
+  const ConeModel model;
+  const std::vector<Cone> initial = initial_cones(16, Layout::grid, 5, 0, model);
+  double total = 0.0;
+  for (const auto& c : cone_cells(initial, model)) total += c.material;
+  const RunResult r = simulate_cones(initial, model, {});
+  CHECK(r.events.size() + r.final_heaps.size() == 16);
+  CHECK(r.max_material_drift < 1e-9);
+  double final_total = 0.0;
+  for (const auto& h : r.final_heaps) final_total += h.material;
+  CHECK(final_total == Approx(total).epsilon(1e-13));
+  for (std::size_t k = 1; k < r.events.size(); ++k) CHECK(r.events[k].time >= r.events[k - 1].time);
+}
+
+TEST_CASE("coarsen2d run: symmetric states stay put", "[coarsen2d]") {
+  const ConeModel model;
+  RunOptions options;
+  options.t_end = 1.0;
+  const std::vector<Cone> lattice{{0.25, 0.25, 0.1}, {0.75, 0.25, 0.1}, {0.25, 0.75, 0.1}, {0.75, 0.75, 0.1}};
+  const RunResult r = simulate_cones(lattice, model, options);
+  CHECK(r.events.empty());
+  REQUIRE(r.final_heaps.size() == 4);
+  for (std::size_t i = 0; i < 4; ++i) {
+    CHECK(std::abs(r.final_heaps[i].cone.x - lattice[i].x) < 1e-12);
+    CHECK(std::abs(r.final_heaps[i].cone.y - lattice[i].y) < 1e-12);
+    CHECK(std::abs(r.final_heaps[i].cone.h - lattice[i].h) < 1e-12);
+  }
+  const RunResult single = simulate_cones({{0.5, 0.5, 0.2}}, model, {});
+  CHECK(single.events.empty());
+  CHECK(single.t_final == 0.0);
+}
+
+TEST_CASE("coarsen2d initial states: inside the box, visible, reproducible", "[coarsen2d]") {
+  const ConeModel model;
+  for (Layout layout : {Layout::grid, Layout::random}) {
+    const auto a = initial_cones(49, layout, 3, 7, model), b = initial_cones(49, layout, 3, 7, model);
+    const auto c = initial_cones(49, layout, 3, 8, model);
+    REQUIRE(a.size() == 49);
+    CHECK(a[10].x == b[10].x);
+    CHECK(a[10].h == b[10].h);
+    CHECK(a[10].x != c[10].x);
+    validate_cones(a, model, "drawn");
+    for (const auto& cell : cone_cells(a, model)) {
+      CHECK(!cell.hidden);
+      CHECK(cell.material == Approx(cell.volume).epsilon(1e-12));  // no cell starts on the bare floor
+    }
+  }
+  CHECK_THROWS(initial_cones(50, Layout::grid, 1, 0, model));
+}
