@@ -18,7 +18,7 @@ struct HeightSolve {
 };
 
 struct HeightSolveOptions {
-  double rel_tol = 1e-12;   // on every |M_i - M_i^0| / M_i^0 (or the rounding floor, ~1e-10 near a merge)
+  double rel_tol = 1e-10;   // on every |M_i - M_i^0| / M_i^0 (or the rounding floor, ~1e-10 near a merge)
   int max_iterations = 30;
 };
 
