@@ -4,8 +4,7 @@
 #include "common/csv_table.hpp"
 #include "common/error.hpp"
 #include "common/figures.hpp"
-#include "common/power_law_fit.hpp"
-#include "common/statistics.hpp"
+#include "common/tau_statistics.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -14,180 +13,15 @@
 
 namespace nvs::coarsen1d {
 
-namespace {
-
-constexpr double fit_confidence = 0.95;
-constexpr std::size_t bootstrap_resamples = 1000;
-constexpr std::uint64_t bootstrap_stream_salt = 0xB0075u;
-// <N(t)> grid: 10 points per decade from 1e-10 to 1e4 in units of L^2/C.
-constexpr int time_grid_points_per_decade = 10;
-constexpr double time_grid_first_decade = -10.0;
-constexpr int time_grid_decades = 14;
-// tau_N/<tau_N> histogram: bins of 0.1 on [0, 6).
-constexpr double lifetime_bin_width = 0.1;
-constexpr int lifetime_bins = 60;
-
-struct FitRange {
-  int lo, hi;
-};
-
-FitRange effective_fit_range(const EnsembleSpec& spec) {
-  return {std::max(2, spec.fit_min), std::min(spec.fit_max, spec.initial.heaps)};
-}
-
-// Fit of tau_N over the range from per-N samples; nullopt if fewer than 3 usable points.
-std::optional<PowerLawFit> fit_tau(const std::vector<TauRow>& rows, FitRange range) {
-  std::vector<double> x, y, sigma;
-  for (const auto& row : rows) {
-    if (row.N < range.lo || row.N > range.hi || row.count < 2 || !(row.mean > 0.0) || !(row.stderr_of_mean > 0.0)) continue;
-    x.push_back(row.N);
-    y.push_back(row.mean);
-    sigma.push_back(row.stderr_of_mean);
-  }
-  if (x.size() < 3) return std::nullopt;
-  return fit_power_law(x, y, sigma, fit_confidence);
-}
-
-}  // namespace
-
-std::vector<std::vector<double>> lifetimes_by_N(const EnsembleData& data) {
-  const int heaps = data.spec.initial.heaps;
-  std::vector<std::vector<double>> lifetimes(static_cast<std::size_t>(heaps) + 1);
-  for (const auto& record : data.records) {
-    double previous = 0.0;
-    for (std::size_t k = 0; k < record.merge_times.size(); ++k) {
-      lifetimes[static_cast<std::size_t>(heaps) - k].push_back(record.merge_times[k] - previous);
-      previous = record.merge_times[k];
-    }
-  }
-  return lifetimes;
-}
-
-std::vector<TauRow> tau_table(const std::vector<std::vector<double>>& lifetimes) {
-  std::vector<TauRow> rows;
-  for (std::size_t n = 1; n < lifetimes.size(); ++n) {
-    if (lifetimes[n].empty()) continue;
-    const SampleSummary s = summarize(lifetimes[n]);
-    rows.push_back({static_cast<int>(n), s.mean, s.stderr_of_mean, s.count});
-  }
-  return rows;
-}
-
 nlohmann::json write_ensemble_statistics(const EnsembleData& data, const std::filesystem::path& dir,
                                          const nlohmann::json& tolerance_basis) {
   const EnsembleSpec& spec = data.spec;
-  const auto lifetimes = lifetimes_by_N(data);
-  const auto rows = tau_table(lifetimes);
-
-  CsvText tau_csv({"N", "mean_tau", "stderr", "count"});
-  for (const auto& row : rows) {
-    tau_csv << static_cast<long long>(row.N) << row.mean << row.stderr_of_mean << static_cast<long long>(row.count);
-    tau_csv.end_row();
-  }
-  write_file_atomically(dir / "tau_N.csv", tau_csv.text());
-
-  const FitRange range = effective_fit_range(spec);
-  const auto fit = fit_tau(rows, range);
-  CsvText fit_csv({"N", "tau_fit"});
-  nlohmann::json summary;
-  summary["runs"] = data.records.size();
-  summary["heaps"] = spec.initial.heaps;
-  summary["seed"] = spec.seed;
-  summary["fit_range"] = {range.lo, range.hi};
-  if (fit) {
-    for (int n = range.lo; n <= range.hi; ++n) {
-      fit_csv << static_cast<long long>(n) << fit->prefactor * std::pow(static_cast<double>(n), fit->exponent);
-      fit_csv.end_row();
-    }
-    // Bootstrap over realisations: resample whole realisations (their tau_N are correlated), refit.
-    const std::size_t count = data.records.size();
-    const std::size_t levels = static_cast<std::size_t>(range.hi - range.lo + 1);
-    std::vector<double> table(count * levels, NAN);  // lifetime of state range.lo + j in realisation r
-    for (std::size_t r = 0; r < count; ++r) {
-      const auto& times = data.records[r].merge_times;
-      for (std::size_t k = 0; k < times.size(); ++k) {
-        const int n = spec.initial.heaps - static_cast<int>(k);
-        if (n >= range.lo && n <= range.hi) {
-          table[r * levels + static_cast<std::size_t>(n - range.lo)] = times[k] - (k > 0 ? times[k - 1] : 0.0);
-        }
-      }
-    }
-    const auto interval = bootstrap_interval(
-        count, bootstrap_resamples, fit_confidence, spec.seed ^ bootstrap_stream_salt,
-        [&](std::span<const std::size_t> picks) {
-          std::vector<double> sum(levels, 0.0), squares(levels, 0.0), seen(levels, 0.0);
-          for (std::size_t pick : picks) {
-            const double* row = &table[pick * levels];
-            for (std::size_t j = 0; j < levels; ++j) {
-              if (std::isnan(row[j])) continue;
-              sum[j] += row[j];
-              squares[j] += row[j] * row[j];
-              seen[j] += 1.0;
-            }
-          }
-          std::vector<TauRow> rows_resampled;
-          for (std::size_t j = 0; j < levels; ++j) {
-            if (seen[j] < 2.0) continue;
-            const double mean = sum[j] / seen[j];
-            const double variance = std::max(0.0, (squares[j] - seen[j] * mean * mean) / (seen[j] - 1.0));
-            rows_resampled.push_back({range.lo + static_cast<int>(j), mean, std::sqrt(variance / seen[j]),
-                                      static_cast<std::size_t>(seen[j])});
-          }
-          const auto refit = fit_tau(rows_resampled, range);
-          return refit ? refit->exponent : NAN;
-        });
-    summary["exponent"] = fit->exponent;
-    summary["exponent_ci95"] = {interval.lo, interval.hi};
-    summary["exponent_ci95_method"] = "percentile bootstrap over realisations, " + std::to_string(interval.resamples) + " resamples";
-    summary["exponent_ci95_weighted_fit"] = {fit->exponent_ci_lo, fit->exponent_ci_hi};
-    summary["exponent_stderr_weighted_fit"] = fit->exponent_stderr;
-    summary["fit_chi2_per_dof"] = fit->chi2_per_dof;
-    summary["fit_points"] = fit->points;
-    summary["prefactor"] = fit->prefactor;
-  } else {
-    summary["exponent"] = nullptr;
-    summary["exponent_ci95"] = nullptr;
-    summary["exponent_note"] = "fewer than 3 N in the fit range with at least 2 lifetimes each";
-  }
-  write_file_atomically(dir / "tau_N_fit.csv", fit_csv.text());
-
-  nlohmann::json ks = nlohmann::json::object();
-  CsvText distribution({"N", "bin_lo", "bin_hi", "density"});
-  for (const auto& row : rows) {
-    const auto& sample = lifetimes[static_cast<std::size_t>(row.N)];
-    if (sample.size() < 2 || !(row.mean > 0.0)) continue;
-    std::vector<double> normalised;
-    normalised.reserve(sample.size());
-    for (double tau : sample) normalised.push_back(tau / row.mean);
-    ks[std::to_string(row.N)] = ks_distance_to_unit_exponential(normalised);
-    std::vector<std::size_t> bins(lifetime_bins, 0);
-    for (double x : normalised) {
-      const auto bin = static_cast<std::size_t>(std::floor(x / lifetime_bin_width));
-      if (x >= 0.0 && bin < bins.size()) ++bins[bin];
-    }
-    for (std::size_t b = 0; b < bins.size(); ++b) {
-      distribution << static_cast<long long>(row.N) << static_cast<double>(b) * lifetime_bin_width
-                   << static_cast<double>(b + 1) * lifetime_bin_width
-                   << static_cast<double>(bins[b]) / (static_cast<double>(sample.size()) * lifetime_bin_width);
-      distribution.end_row();
-    }
-  }
-  write_file_atomically(dir / "lifetime_distribution.csv", distribution.text());
-  summary["ks_exponential"] = ks;
-
-  const double time_unit = spec.initial.length * spec.initial.length / spec.params.C;
-  CsvText n_of_t({"t", "mean_N"});
-  for (int j = 0; j <= time_grid_decades * time_grid_points_per_decade; ++j) {
-    const double t = time_unit * std::pow(10.0, time_grid_first_decade + static_cast<double>(j) / time_grid_points_per_decade);
-    long long merged = 0;
-    for (const auto& record : data.records) {
-      merged += std::upper_bound(record.merge_times.begin(), record.merge_times.end(), t) - record.merge_times.begin();
-    }
-    const double runs = static_cast<double>(data.records.size());
-    n_of_t << t << (static_cast<double>(spec.initial.heaps) - static_cast<double>(merged) / runs);
-    n_of_t.end_row();
-  }
-  write_file_atomically(dir / "N_of_t.csv", n_of_t.text());
+  MergeTimes merge_times;
+  merge_times.reserve(data.records.size());
+  for (const auto& record : data.records) merge_times.push_back(record.merge_times);
+  const TauExperiment experiment{spec.initial.heaps, spec.seed, spec.fit_min, spec.fit_max,
+                                 spec.initial.length * spec.initial.length / spec.params.C};
+  nlohmann::json summary = write_tau_statistics(experiment, merge_times, dir);
 
   CsvText histograms({"N", "bin_lo", "bin_hi", "count", "density"});
   std::uint64_t overflow = 0;
