@@ -9,7 +9,9 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <charconv>
 #include <cmath>
+#include <utility>
 #include <cstdio>
 #include <string>
 
@@ -27,6 +29,25 @@ inline void require_non_negative(double value, const std::string& option) {
   if (!std::isfinite(value) || value < 0.0) {
     throw InputError(option + " = " + format_double(value) + ": must be non-negative and finite");
   }
+}
+
+// "I/K" or "NMIN:NMAX": two integers around the separator; InputError naming the option otherwise.
+inline std::pair<int, int> parse_integer_pair(const std::string& text, char separator, const std::string& option) {
+  const auto at = text.find(separator);
+  int a = 0, b = 0;
+  const bool ok = at != std::string::npos &&
+                  std::from_chars(text.data(), text.data() + at, a).ptr == text.data() + at &&
+                  std::from_chars(text.data() + at + 1, text.data() + text.size(), b).ptr == text.data() + text.size() &&
+                  at > 0 && at + 1 < text.size();
+  if (!ok) throw InputError(option + " '" + text + "': expected two integers separated by '" + separator + "'");
+  return {a, b};
+}
+
+// --shard I/K, checked: 0 <= I < K.
+inline std::pair<int, int> parse_shard(const std::string& text) {
+  const auto [index, count] = parse_integer_pair(text, '/', "--shard");
+  if (count < 1 || index < 0 || index >= count) throw InputError("--shard '" + text + "': need 0 <= I < K");
+  return {index, count};
 }
 
 }  // namespace nvs::cli

@@ -14,17 +14,6 @@ namespace nvs::cli {
 
 namespace {
 
-std::pair<int, int> parse_pair(const std::string& text, char separator, const std::string& option) {
-  const auto at = text.find(separator);
-  int a = 0, b = 0;
-  const bool ok = at != std::string::npos &&
-                  std::from_chars(text.data(), text.data() + at, a).ptr == text.data() + at &&
-                  std::from_chars(text.data() + at + 1, text.data() + text.size(), b).ptr == text.data() + text.size() &&
-                  at > 0 && at + 1 < text.size();
-  if (!ok) throw InputError(option + " '" + text + "': expected two integers separated by '" + separator + "'");
-  return {a, b};
-}
-
 nlohmann::json tolerance_basis(const RunOptions& run) {
   if (run.rtol == default_ensemble_rtol && run.integrator == default_ensemble_integrator) {
     return default_ensemble_tolerance_basis;
@@ -81,13 +70,10 @@ void add_ensemble_commands(CLI::App& group) {
     check_distribution(o->model);
     spec.initial = {o->heaps, parse_distribution(o->model.dist, "--dist"), o->model.sigma, 1.0};
     spec.run = run_options(o->model, default_ensemble_rtol, default_ensemble_integrator);
-    const auto [shard_index, shard_count] = parse_pair(o->shard, '/', "--shard");
-    if (shard_count < 1 || shard_index < 0 || shard_index >= shard_count) {
-      throw InputError("--shard '" + o->shard + "': need 0 <= I < K");
-    }
+    const auto [shard_index, shard_count] = parse_shard(o->shard);
     spec.shard_index = shard_index;
     spec.shard_count = shard_count;
-    const auto [fit_min, fit_max] = parse_pair(o->fit_range, ':', "--fit-range");
+    const auto [fit_min, fit_max] = parse_integer_pair(o->fit_range, ':', "--fit-range");
     if (fit_min < 2 || fit_max <= fit_min) {
       throw InputError("--fit-range '" + o->fit_range + "': need 2 <= NMIN < NMAX");
     }

@@ -1,15 +1,18 @@
 // `nvs coarsen2d ...`: the 2D cone model of thesis section 4.8 (SPEC.md section 5). Verbs: cells (the
 // additively weighted Voronoi cells of a set of cones and the integrals that drive eq. 4.8-4.9), run
-// (one realisation and its merge events).
+// (one realisation and its merge events), ensemble (tau_N statistics over many), combine (merge shards).
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
 #include "coarsen2d/cell_integrals.hpp"
 #include "coarsen2d/cone_dynamics.hpp"
+#include "coarsen2d/cone_ensemble.hpp"
 #include "coarsen2d/initial_cones.hpp"
 #include "common/atomic_file.hpp"
 #include "common/csv_table.hpp"
 
 #include <chrono>
+#include <filesystem>
+#include <tuple>
 #include <memory>
 #include <sstream>
 
@@ -159,6 +162,78 @@ void add_run(CLI::App& group) {
   });
 }
 
+std::string summary_text(const nlohmann::json& summary) {
+  std::ostringstream text;
+  text << summary["runs"] << " runs from N0 = " << summary["heaps"] << ": ";
+  if (summary["exponent"].is_null()) text << "no fit (" << summary.value("exponent_note", "") << ")\n";
+  else text << "tau_N ~ N^" << summary["exponent"] << ", 95 % interval " << summary["exponent_ci95"] << "\n";
+  return text.str();
+}
+
+void add_ensemble(CLI::App& group) {
+  struct Options {
+    ModelOptions model;
+    EnsembleSpec spec;
+    long long seed = -1;
+    std::string layout = "grid", shard = "0/1", fit_range = "3:49", out;
+    bool json = false;
+  };
+  auto o = std::make_shared<Options>();
+  auto* verb = group.add_subcommand("ensemble", "tau_N statistics over many realisations (thesis Fig. 4.13)");
+  verb->add_option("--runs", o->spec.runs, "realisations R")->required();
+  verb->add_option("--heaps", o->spec.heaps, "initial heaps N0")->required();
+  verb->add_option("--seed", o->seed, "seed; realisation k draws from its own stream of it")->required();
+  verb->add_option("--layout", o->layout, "grid (perturbed, N0 a square) or random")->capture_default_str();
+  verb->add_option("--threads", o->spec.threads, "worker threads (0: all); results do not depend on it");
+  verb->add_option("--shard", o->shard, "I/K: compute only realisations I, I+K, I+2K, ...")->capture_default_str();
+  verb->add_option("--fit-range", o->fit_range, "NMIN:NMAX of the power-law fit")->capture_default_str();
+  verb->add_option("--rtol", o->spec.run.rtol, "integrator relative tolerance")->capture_default_str();
+  add_model_options(verb, o->model);
+  verb->add_option("--out", o->out, "output folder")->required();
+  verb->add_flag("--json", o->json, "print summary.json on stdout");
+  verb->callback([o] {
+    EnsembleSpec spec = o->spec;
+    spec.model = model_from(o->model);
+    if (spec.runs < 1) throw InputError("--runs = " + std::to_string(spec.runs) + ": need at least 1");
+    if (o->seed < 0) throw InputError("--seed = " + std::to_string(o->seed) + ": must be non-negative");
+    spec.seed = static_cast<std::uint64_t>(o->seed);
+    spec.layout = parse_layout(o->layout, "--layout");
+    require_positive(spec.run.rtol, "--rtol");
+    std::tie(spec.shard_index, spec.shard_count) = parse_shard(o->shard);
+    std::tie(spec.fit_min, spec.fit_max) = parse_integer_pair(o->fit_range, ':', "--fit-range");
+    if (spec.fit_min < 2 || spec.fit_max <= spec.fit_min) {
+      throw InputError("--fit-range '" + o->fit_range + "': need 2 <= NMIN < NMAX");
+    }
+    initial_cones(spec.heaps, spec.layout, spec.seed, 0, spec.model);  // checks N0 before the long run
+    ensure_directory(o->out, "--out");
+    const EnsembleData data = run_ensemble(spec);
+    write_ensemble_raw(data, o->out);
+    const nlohmann::json summary = write_ensemble_statistics(data, o->out);
+    report(o->json, summary, summary_text(summary));
+  });
+}
+
+void add_combine(CLI::App& group) {
+  struct Options {
+    std::vector<std::string> dirs;
+    std::string out;
+    bool json = false;
+  };
+  auto o = std::make_shared<Options>();
+  auto* verb = group.add_subcommand("combine", "merge ensemble shard folders into one experiment");
+  verb->add_option("dirs", o->dirs, "shard folders written by ensemble --shard I/K")->required();
+  verb->add_option("--out", o->out, "output folder")->required();
+  verb->add_flag("--json", o->json, "print summary.json on stdout");
+  verb->callback([o] {
+    std::vector<std::filesystem::path> dirs(o->dirs.begin(), o->dirs.end());
+    const EnsembleData data = combine_shards(dirs);
+    ensure_directory(o->out, "--out");
+    write_ensemble_raw(data, o->out);
+    const nlohmann::json summary = write_ensemble_statistics(data, o->out);
+    report(o->json, summary, summary_text(summary));
+  });
+}
+
 }  // namespace
 
 void add_coarsen2d_commands(CLI::App& app) {
@@ -166,6 +241,8 @@ void add_coarsen2d_commands(CLI::App& app) {
   group->require_subcommand(1);
   add_cells(*group);
   add_run(*group);
+  add_ensemble(*group);
+  add_combine(*group);
 }
 
 }  // namespace nvs::cli

@@ -2,7 +2,9 @@
 // (1) `cells --json` has the contract keys per heap, equal to the library's values, and the
 //     velocities are -C (Ic, Is) / I3;
 // (2) `run --events` writes the header time,n_before,heap,into and one row per JSON event;
-// (3) bad input exits 2 naming the file and line or the option: a wrong header, an apex outside the
+// (3) `ensemble` with 1 and 2 threads, and as shards 0/2 and 1/2 joined by `combine`, gives
+//     byte-identical tau_N.csv and merge_times.csv; summary.json has the fit keys;
+// (4) bad input exits 2 naming the file and line or the option: a wrong header, an apex outside the
 //     box, duplicate apexes, a non-positive or NaN height, a bad --bc, a grid with a non-square N0.
 #include "cli_sandbox.hpp"
 #include "coarsen2d/cell_integrals.hpp"
@@ -51,6 +53,30 @@ TEST_CASE("coarsen2d CLI: cells and run follow the contract", "[coarsen2d][cli]"
   CHECK(rows.size() == r["events"].size() + 1);
 }
 
+TEST_CASE("coarsen2d CLI: ensembles do not depend on threads or shards", "[coarsen2d][cli]") {
+  Sandbox box;
+  const std::string spec = "coarsen2d ensemble --runs 4 --heaps 9 --seed 3 ";
+  auto out = [&](const std::string& name) { return quoted(box.dir / name); };
+  REQUIRE(box.nvs(spec + "--threads 1 --out " + out("one")).status == 0);
+  REQUIRE(box.nvs(spec + "--threads 2 --out " + out("two")).status == 0);
+  REQUIRE(box.nvs(spec + "--shard 0/2 --out " + out("s0")).status == 0);
+  REQUIRE(box.nvs(spec + "--shard 1/2 --out " + out("s1")).status == 0);
+  const Outcome combined = box.nvs("coarsen2d combine " + out("s0") + " " + out("s1") + " --out " + out("all") + " --json");
+  REQUIRE(combined.status == 0);
+  for (const char* file : {"tau_N.csv", "merge_times.csv", "N_of_t.csv"}) {
+    INFO(file);
+    const std::string reference = read_text(box.dir / "one" / file);
+    CHECK(!reference.empty());
+    CHECK(read_text(box.dir / "two" / file) == reference);
+    CHECK(read_text(box.dir / "all" / file) == reference);
+  }
+  CHECK(csv_rows(read_text(box.dir / "one" / "tau_N.csv"))[0] == std::vector<std::string>{"N", "mean_tau", "stderr", "count"});
+  const json summary = json::parse(combined.out);
+  for (const char* key : {"runs", "heaps", "exponent", "exponent_ci95", "fit_range", "wall_time_s"}) CHECK(summary.contains(key));
+  require_input_error(box.nvs("coarsen2d combine " + out("s0") + " " + out("s0") + " --out " + out("x")), {"given twice"});
+  require_input_error(box.nvs("coarsen2d combine " + out("s0") + " --out " + out("x")), {"1 of 2 shards"});
+}
+
 TEST_CASE("coarsen2d CLI: bad input exits 2 and names the value", "[coarsen2d][cli][input]") {
   Sandbox box;
   auto cells = [&](const std::string& name, const std::string& text) {
@@ -81,4 +107,9 @@ TEST_CASE("coarsen2d CLI: bad input exits 2 and names the value", "[coarsen2d][c
   require_input_error(box.nvs("coarsen2d run --heaps 10 --seed 1"), {"--heaps = 10", "perfect square"});
   require_input_error(box.nvs("coarsen2d run --heaps 9 --seed 1 --bc mirror"), {"--bc = mirror"});
   require_input_error(box.nvs("coarsen2d run --heaps 9 --seed 1 --box 0"), {"--box = 0"});
+  const std::string out = " --out " + quoted(box.dir / "e");
+  require_input_error(box.nvs("coarsen2d ensemble --runs 0 --heaps 9 --seed 1" + out), {"--runs = 0"});
+  require_input_error(box.nvs("coarsen2d ensemble --runs 2 --heaps 10 --seed 1" + out), {"--heaps = 10"});
+  require_input_error(box.nvs("coarsen2d ensemble --runs 2 --heaps 9 --seed 1 --shard 2/2" + out), {"--shard '2/2'"});
+  require_input_error(box.nvs("coarsen2d ensemble --runs 2 --heaps 9 --seed 1 --fit-range 5" + out), {"--fit-range '5'"});
 }
