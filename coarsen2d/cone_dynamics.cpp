@@ -21,18 +21,27 @@ namespace {
 constexpr long max_steps_per_interval = 10'000'000;
 constexpr double first_step_fraction = 1e-4;  // of the heaps' time scale
 constexpr double max_step_fraction = 0.1;     // steps beyond this would jump past neighbours' approach
+constexpr double max_extrapolation = 4.0;     // in units of the last interval between solves
 
 class Interval {
  public:
   Interval(std::vector<HeapState>& heaps, const ConeModel& model, const RunOptions& options)
       : heaps_(heaps), model_(model), options_(options) {}
 
-  // Velocities of the current heaps at apex positions y (2 per heap); updates heights and cells.
-  void velocities(const double* y, double* dy) {
+  // Velocities of the current heaps at apex positions y (2 per heap) at time t; updates heights and
+  // cells. The Newton solve starts from the heights extrapolated linearly in time from the last two
+  // solves, which saves about one iteration per call against starting from the last heights.
+  void velocities(double t, const double* y, double* dy) {
     cones_.resize(heaps_.size());
     materials_.resize(heaps_.size());
+    const bool extrapolate = history_.size() == 2 && history_[1].first != history_[0].first;
+    const double weight = extrapolate ? (t - history_[1].first) / (history_[1].first - history_[0].first) : 0.0;
     for (std::size_t i = 0; i < heaps_.size(); ++i) {
       cones_[i] = heaps_[i].cone;
+      if (extrapolate && std::abs(weight) <= max_extrapolation) {
+        const double guess = history_[1].second[i] + weight * (history_[1].second[i] - history_[0].second[i]);
+        if (guess > 0.0) cones_[i].h = guess;
+      }
       cones_[i].x = std::clamp(y[2 * i], 0.0, model_.L);
       cones_[i].y = std::clamp(y[2 * i + 1], 0.0, model_.L);
       materials_[i] = heaps_[i].material;
@@ -40,6 +49,12 @@ class Interval {
     const HeightSolve solve = solve_heights(cones_, materials_, model_, options_.cells);
     newton_iterations_ += solve.iterations;
     cells_ = solve.cells;
+    std::vector<double> heights(heaps_.size());
+    for (std::size_t i = 0; i < heaps_.size(); ++i) heights[i] = cones_[i].h;
+    if (history_.empty() || t != history_.back().first) {
+      if (history_.size() == 2) history_.erase(history_.begin());
+      history_.emplace_back(t, std::move(heights));
+    }
     for (std::size_t i = 0; i < heaps_.size(); ++i) {
       heaps_[i].cone.h = cones_[i].h;  // warm start of the next solve
       const auto [vx, vy] = peak_velocity(cells_[i], model_.C);
@@ -81,21 +96,22 @@ class Interval {
   std::vector<Cone> cones_;
   std::vector<double> materials_;
   std::vector<CellIntegrals> cells_;
+  std::vector<std::pair<double, std::vector<double>>> history_;  // (t, heights) of the last two solves
   long long newton_iterations_ = 0;
 };
 
 // Rate at which the distance between apexes i and j falls, from their velocities at y.
-double closing_speed_of(Interval& interval, const double* y, std::size_t i, std::size_t j) {
+double closing_speed_of(Interval& interval, double t, const double* y, std::size_t i, std::size_t j) {
   std::vector<double> dy(interval.size() * 2);
-  interval.velocities(y, dy.data());
+  interval.velocities(t, y, dy.data());
   const double dx = y[2 * j] - y[2 * i], dyy = y[2 * j + 1] - y[2 * i + 1], d = std::hypot(dx, dyy);
   if (!(d > 0.0)) return 0.0;
   return -((dy[2 * j] - dy[2 * i]) * dx + (dy[2 * j + 1] - dy[2 * i + 1]) * dyy) / d;
 }
 
-int rhs_callback(sunrealtype, N_Vector y, N_Vector dy, void* user) {
+int rhs_callback(sunrealtype t, N_Vector y, N_Vector dy, void* user) {
   try {
-    static_cast<Interval*>(user)->velocities(N_VGetArrayPointer(y), N_VGetArrayPointer(dy));
+    static_cast<Interval*>(user)->velocities(t, N_VGetArrayPointer(y), N_VGetArrayPointer(dy));
     return 0;
   } catch (const SolverError& e) {
     static_cast<Interval*>(user)->last_failure = e.what();
@@ -186,7 +202,7 @@ RunResult simulate_cones(const std::vector<Cone>& initial, const ConeModel& mode
                           (interval.last_failure.empty() ? "" : ": " + interval.last_failure));
       }
       std::vector<double> dy(2 * n);
-      interval.velocities(y.data(), dy.data());  // heights and cells at the step's end
+      interval.velocities(t, y.data(), dy.data());  // heights and cells at the step's end
       for (std::size_t i = 0; i < n; ++i) {
         heaps[i].cone.x = std::clamp(y.data()[2 * i], 0.0, model.L);
         heaps[i].cone.y = std::clamp(y.data()[2 * i + 1], 0.0, model.L);
@@ -229,7 +245,7 @@ RunResult simulate_cones(const std::vector<Cone>& initial, const ConeModel& mode
       // The apexes close at a finite speed (measured: their distance falls linearly), so the meeting
       // itself lies merge_distance / closing speed later; recording that removes the first-order
       // error of stopping at merge_distance.
-      const double closing_speed = closing_speed_of(interval, y.data(), i, best);
+      const double closing_speed = closing_speed_of(interval, t, y.data(), i, best);
       const double meeting = closing_speed > 0.0 ? t + best_distance / closing_speed : t;
       result.events.push_back({meeting, static_cast<int>(n - removed), heaps[lower].id, heaps[higher].id});
       ++removed;
