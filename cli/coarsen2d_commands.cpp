@@ -9,6 +9,7 @@
 #include "coarsen2d/initial_cones.hpp"
 #include "common/atomic_file.hpp"
 #include "common/csv_table.hpp"
+#include "common/figures.hpp"
 
 #include <chrono>
 #include <filesystem>
@@ -105,7 +106,7 @@ void add_run(CLI::App& group) {
   verb->add_option("--t-end", o->run.t_end, "stop at this time (default: until the landscape is static)");
   verb->add_option("--events", o->events_out, "write events CSV time,n_before,heap,into");
   auto* trajectory = verb->add_option("--trajectory", o->trajectory_out,
-                                      "write apexes CSV t,heap,x,y,h at the first step past each multiple of --every");
+                                      "write CSV t,heap,x,y,h,area at the first step past each multiple of --every (and FILE.png)");
   auto* every = verb->add_option("--every", o->every, "trajectory output interval");
   trajectory->needs(every);
   verb->add_flag("--json", o->json, "print the result as one JSON object");
@@ -122,14 +123,14 @@ void add_run(CLI::App& group) {
     } else {
       throw InputError("give an initial state: --init FILE, or --heaps N --seed S");
     }
-    CsvText trajectory_csv({"t", "heap", "x", "y", "h"});
+    CsvText trajectory_csv({"t", "heap", "x", "y", "h", "area"});
     double next_output = 0.0;
     StepObserver observer;
     if (!o->trajectory_out.empty()) {
       observer = [&](double t, const std::vector<HeapState>& state) {
         if (t < next_output) return;
         for (const auto& h : state) {
-          trajectory_csv << t << static_cast<long long>(h.id) << h.cone.x << h.cone.y << h.cone.h;
+          trajectory_csv << t << static_cast<long long>(h.id) << h.cone.x << h.cone.y << h.cone.h << h.area;
           trajectory_csv.end_row();
         }
         while (next_output <= t) next_output += o->every;
@@ -145,7 +146,11 @@ void add_run(CLI::App& group) {
       events.push_back({{"time", e.time}, {"n_before", e.n_before}, {"heap", e.heap}, {"into", e.into}});
     }
     if (!o->events_out.empty()) write_file_atomically(o->events_out, events_csv.text());
-    if (!o->trajectory_out.empty()) write_file_atomically(o->trajectory_out, trajectory_csv.text());
+    if (!o->trajectory_out.empty()) {
+      write_file_atomically(o->trajectory_out, trajectory_csv.text());
+      const std::filesystem::path file(o->trajectory_out);
+      render_figures("coarsen2d_trajectory", file.has_parent_path() ? file.parent_path() : ".", {{"name", file.stem().string()}});
+    }
     nlohmann::json final_heaps = nlohmann::json::array();
     for (const auto& h : result.final_heaps) {
       final_heaps.push_back({{"id", h.id}, {"x", h.cone.x}, {"y", h.cone.y}, {"h", h.cone.h}, {"material", h.material}});

@@ -206,6 +206,7 @@ RunResult simulate_cones(const std::vector<Cone>& initial, const ConeModel& mode
       for (std::size_t i = 0; i < n; ++i) {
         heaps[i].cone.x = std::clamp(y.data()[2 * i], 0.0, model.L);
         heaps[i].cone.y = std::clamp(y.data()[2 * i + 1], 0.0, model.L);
+        heaps[i].area = interval.cells()[i].area;
       }
       for (std::size_t i = 0; i < n; ++i) {
         result.max_material_drift = std::max(

@@ -44,6 +44,7 @@ struct HeapState {
   Cone cone;
   double material = 0.0;
   bool on_wall_x = false, on_wall_y = false;  // pinned to a wall in x / y
+  double area = 0.0;                          // cell area at the last step
 };
 
 struct RunResult {
