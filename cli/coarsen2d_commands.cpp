@@ -158,6 +158,7 @@ void add_run(CLI::App& group) {
     nlohmann::json j{{"events", events}, {"final_heaps", final_heaps}, {"t_final", result.t_final},
                      {"heaps_initial", cones.size()}, {"steps", result.steps}, {"rhs_evaluations", result.rhs_evaluations},
                      {"newton_iterations", result.newton_iterations}, {"max_material_drift", result.max_material_drift},
+                     {"squeeze_merges", result.squeeze_merges},
                      {"rtol", o->run.rtol}, {"merge_distance", o->run.merge_distance}, {"wall_time_s", result.wall_time_s},
                      {"box", model.L}, {"bc", to_string(model.bc)}, {"tan_alpha", model.tan_alpha}, {"C", model.C}};
     std::ostringstream text;

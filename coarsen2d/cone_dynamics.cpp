@@ -145,6 +145,28 @@ std::vector<HeapState> initial_heaps(const std::vector<Cone>& initial, const Con
   return heaps;
 }
 
+void squeeze_merge(std::vector<HeapState>& heaps, const std::vector<CellIntegrals>& cells, const ConeModel& model,
+                   double t, RunResult& result) {
+  std::size_t lower = heaps.size(), higher = heaps.size();
+  double smallest = INFINITY;
+  for (std::size_t i = 0; i < heaps.size() && i < cells.size(); ++i) {
+    for (int neighbour : cells[i].neighbours) {
+      const auto j = static_cast<std::size_t>(neighbour);
+      if (heaps[j].cone.h < heaps[i].cone.h) continue;
+      const double margin = std::hypot(heaps[i].cone.x - heaps[j].cone.x, heaps[i].cone.y - heaps[j].cone.y) -
+                            (heaps[j].cone.h - heaps[i].cone.h) / model.tan_alpha;
+      if (margin < smallest) smallest = margin, lower = i, higher = j;
+    }
+  }
+  if (lower == heaps.size()) {
+    throw SolverError("at t = " + format_double(t) + " the heights cannot hold the materials and no heap lies near a higher neighbour");
+  }
+  result.events.push_back({t, static_cast<int>(heaps.size()), heaps[lower].id, heaps[higher].id});
+  ++result.squeeze_merges;
+  heaps[higher].material += heaps[lower].material;
+  heaps.erase(heaps.begin() + static_cast<std::ptrdiff_t>(lower));
+}
+
 }  // namespace
 
 RunResult simulate_cones(const std::vector<Cone>& initial, const ConeModel& model, const RunOptions& options,
@@ -191,9 +213,16 @@ RunResult simulate_cones(const std::vector<Cone>& initial, const ConeModel& mode
     check_sundials(CVodeSetNoInactiveRootWarn(memory), "CVodeSetNoInactiveRootWarn");
     if (std::isfinite(options.t_end)) check_sundials(CVodeSetStopTime(memory, options.t_end), "CVodeSetStopTime");
     int flag = 0;
+    double t_good = t;
+    bool squeezed = false;
     for (;;) {
       const double target = std::isfinite(options.t_end) ? options.t_end : t + 1e30;
       flag = CVode(memory, target, y.get(), &t, CV_ONE_STEP);
+      if (flag == CV_RHSFUNC_FAIL || flag == CV_REPTD_RHSFUNC_ERR || flag == CV_UNREC_RHSFUNC_ERR ||
+          flag == CV_FIRST_RHSFUNC_ERR) {
+        squeezed = true;  // the heights can no longer hold the materials: see below
+        break;
+      }
       if (flag < 0) {
         char* name = CVodeGetReturnFlagName(flag);
         const std::string flag_name = name ? name : std::to_string(flag);
@@ -202,7 +231,14 @@ RunResult simulate_cones(const std::vector<Cone>& initial, const ConeModel& mode
                           (interval.last_failure.empty() ? "" : ": " + interval.last_failure));
       }
       std::vector<double> dy(2 * n);
-      interval.velocities(t, y.data(), dy.data());  // heights and cells at the step's end
+      try {
+        interval.velocities(t, y.data(), dy.data());  // heights and cells at the step's end
+      } catch (const SolverError& e) {
+        interval.last_failure = e.what();
+        squeezed = true;
+        break;
+      }
+      t_good = t;
       for (std::size_t i = 0; i < n; ++i) {
         heaps[i].cone.x = std::clamp(y.data()[2 * i], 0.0, model.L);
         heaps[i].cone.y = std::clamp(y.data()[2 * i + 1], 0.0, model.L);
@@ -219,6 +255,15 @@ RunResult simulate_cones(const std::vector<Cone>& initial, const ConeModel& mode
     if (CVodeGetNumSteps(memory, &value) >= 0) result.steps += value;
     if (CVodeGetNumRhsEvals(memory, &value) >= 0) result.rhs_evaluations += value;
     result.newton_iterations += interval.newton_iterations();
+    if (squeezed) {
+      // A heap squeezed by several neighbours can reach a state where no heights hold every
+      // material (its cell would vanish before any apex meets): the constraint ends, and the heap
+      // joins the neighbour it is closest to being hidden under (smallest d - (w_j - w_i)), at the
+      // last state where the heights were solvable.
+      squeeze_merge(heaps, interval.cells(), model, t_good, result);
+      t = t_good;
+      continue;
+    }
     if (flag != CV_ROOT_RETURN) break;
     std::vector<int> found(2 * n, 0);
     check_sundials(CVodeGetRootInfo(memory, found.data()), "CVodeGetRootInfo");

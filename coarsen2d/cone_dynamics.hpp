@@ -10,6 +10,9 @@
 //     merge_distance L (closer, the cell integrals lose digits to the cancellation in |d|^2 - delta^2);
 //     the merge time recorded is extrapolated to the meeting at the closing speed, and the lower heap
 //     joins the higher (materials summed, the higher's apex kept);
+//   - squeeze: rarely, a heap squeezed by several neighbours reaches a state where no heights hold
+//     every material before any apex meets (the constraint ends, SPEC.md section 5); it then joins
+//     the neighbour it is closest to being hidden under, at the last solvable state (counted apart);
 //   - wall: an apex reaches a reflecting wall. A heap there is one with its mirror image, so its
 //     normal velocity is zero from then on (it may slide along the wall); a heap in a corner is fixed,
 //     and a run whose heaps are all in corners is static and ends.
@@ -53,6 +56,7 @@ struct RunResult {
   double t_final = 0.0;
   long long steps = 0, rhs_evaluations = 0, newton_iterations = 0;
   double max_material_drift = 0.0;  // largest relative |M_i - M_i^0| seen at the integrator's steps
+  int squeeze_merges = 0;           // merges where the heights could no longer hold the materials
   double wall_time_s = 0.0;
 };
 

@@ -64,6 +64,7 @@ EnsembleData run_ensemble(const EnsembleSpec& spec) {
     const RunResult result = simulate_cones(cones, spec.model, spec.run);
     for (const auto& e : result.events) record.merge_times.push_back(e.time);
     record.final_heaps = static_cast<int>(result.final_heaps.size());
+    record.squeeze_merges = result.squeeze_merges;
   });
   data.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return data;
@@ -71,9 +72,9 @@ EnsembleData run_ensemble(const EnsembleSpec& spec) {
 
 void write_ensemble_raw(const EnsembleData& data, const std::filesystem::path& dir) {
   std::ostringstream merges;
-  merges << "realisation,final_heaps,merges,times...\n";
+  merges << "realisation,final_heaps,squeeze_merges,merges,times...\n";
   for (const auto& record : data.records) {
-    merges << record.index << ',' << record.final_heaps << ',' << record.merge_times.size();
+    merges << record.index << ',' << record.final_heaps << ',' << record.squeeze_merges << ',' << record.merge_times.size();
     for (double t : record.merge_times) merges << ',' << format_double(t);
     merges << '\n';
   }
@@ -113,10 +114,12 @@ EnsembleData read_ensemble_raw(const std::filesystem::path& dir) {
       }
       fields.push_back(value);
     }
-    if (fields.size() < 3 || fields.size() != 3 + static_cast<std::size_t>(fields[2])) {
-      throw InputError(merges_path.string() + ":" + std::to_string(number) + ": expected realisation,final_heaps,merges,times");
+    if (fields.size() < 4 || fields.size() != 4 + static_cast<std::size_t>(fields[3])) {
+      throw InputError(merges_path.string() + ":" + std::to_string(number) +
+                       ": expected realisation,final_heaps,squeeze_merges,merges,times");
     }
-    data.records.push_back({static_cast<std::uint64_t>(fields[0]), {fields.begin() + 3, fields.end()}, static_cast<int>(fields[1])});
+    data.records.push_back({static_cast<std::uint64_t>(fields[0]), {fields.begin() + 4, fields.end()},
+                            static_cast<int>(fields[1]), static_cast<int>(fields[2])});
   }
   return data;
 }
@@ -163,9 +166,11 @@ nlohmann::json write_ensemble_statistics(const EnsembleData& data, const std::fi
   const EnsembleSpec& spec = data.spec;
   MergeTimes merge_times;
   std::vector<int> final_counts;
+  int squeezes = 0;
   for (const auto& record : data.records) {
     merge_times.push_back(record.merge_times);
     final_counts.push_back(record.final_heaps);
+    squeezes += record.squeeze_merges;
   }
   const TauExperiment experiment{spec.heaps, spec.seed, spec.fit_min, spec.fit_max,
                                  spec.model.L * spec.model.L / spec.model.C};
@@ -179,6 +184,7 @@ nlohmann::json write_ensemble_statistics(const EnsembleData& data, const std::fi
   summary["rtol"] = spec.run.rtol;
   summary["merge_distance"] = spec.run.merge_distance;
   summary["final_heaps"] = final_counts;
+  summary["squeeze_merges"] = squeezes;
   summary["units"] = "dimensionless: C = 1, L = 1; times in L^2/C";
   summary["wall_time_s"] = data.wall_time_s;
   write_json_atomically(dir / "summary.json", summary);

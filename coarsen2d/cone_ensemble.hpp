@@ -32,6 +32,7 @@ struct RealisationRecord {
   std::uint64_t index = 0;
   std::vector<double> merge_times;
   int final_heaps = 0;
+  int squeeze_merges = 0;
 };
 
 struct EnsembleData {
