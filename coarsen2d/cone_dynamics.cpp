@@ -103,7 +103,11 @@ class Interval {
 // Rate at which the distance between apexes i and j falls, from their velocities at y.
 double closing_speed_of(Interval& interval, double t, const double* y, std::size_t i, std::size_t j) {
   std::vector<double> dy(interval.size() * 2);
-  interval.velocities(t, y, dy.data());
+  try {
+    interval.velocities(t, y, dy.data());
+  } catch (const SolverError&) {
+    return 0.0;  // no extrapolation: the merge is recorded at the root
+  }
   const double dx = y[2 * j] - y[2 * i], dyy = y[2 * j + 1] - y[2 * i + 1], d = std::hypot(dx, dyy);
   if (!(d > 0.0)) return 0.0;
   return -((dy[2 * j] - dy[2 * i]) * dx + (dy[2 * j + 1] - dy[2 * i + 1]) * dyy) / d;

@@ -56,12 +56,18 @@ EnsembleData run_ensemble(const EnsembleSpec& spec) {
   data.spec = spec;
   for (auto k = static_cast<std::uint64_t>(spec.shard_index); k < static_cast<std::uint64_t>(spec.runs);
        k += static_cast<std::uint64_t>(spec.shard_count)) {
-    data.records.push_back({k, {}, 0});
+    data.records.push_back({k, {}, 0, 0, ""});
   }
   parallel_for(data.records.size(), resolve_thread_count(spec.threads), [&](std::size_t i, unsigned) {
     RealisationRecord& record = data.records[i];
     const auto cones = initial_cones(spec.heaps, spec.layout, spec.seed, record.index, spec.model);
-    const RunResult result = simulate_cones(cones, spec.model, spec.run);
+    RunResult result;
+    try {
+      result = simulate_cones(cones, spec.model, spec.run);
+    } catch (const SolverError& e) {
+      record.failure = e.what();
+      return;
+    }
     for (const auto& e : result.events) record.merge_times.push_back(e.time);
     record.final_heaps = static_cast<int>(result.final_heaps.size());
     record.squeeze_merges = result.squeeze_merges;
@@ -79,8 +85,13 @@ void write_ensemble_raw(const EnsembleData& data, const std::filesystem::path& d
     merges << '\n';
   }
   write_file_atomically(dir / "merge_times.csv", merges.str());
+  nlohmann::json failures = nlohmann::json::object();
+  for (const auto& record : data.records) {
+    if (!record.failure.empty()) failures[std::to_string(record.index)] = record.failure;
+  }
   nlohmann::json description = spec_json(data.spec);
   description["wall_time_s"] = data.wall_time_s;
+  description["failures"] = failures;
   write_json_atomically(dir / "ensemble.json", description);
 }
 
@@ -97,6 +108,7 @@ EnsembleData read_ensemble_raw(const std::filesystem::path& dir) {
   EnsembleData data;
   data.spec = spec_from_json(description, description_path);
   data.wall_time_s = description.value("wall_time_s", 0.0);
+  const nlohmann::json failures = description.value("failures", nlohmann::json::object());
   const auto merges_path = dir / "merge_times.csv";
   std::ifstream in(merges_path);
   if (!in) throw InputError(merges_path.string() + ": cannot read");
@@ -118,8 +130,11 @@ EnsembleData read_ensemble_raw(const std::filesystem::path& dir) {
       throw InputError(merges_path.string() + ":" + std::to_string(number) +
                        ": expected realisation,final_heaps,squeeze_merges,merges,times");
     }
-    data.records.push_back({static_cast<std::uint64_t>(fields[0]), {fields.begin() + 4, fields.end()},
-                            static_cast<int>(fields[1]), static_cast<int>(fields[2])});
+    RealisationRecord record{static_cast<std::uint64_t>(fields[0]), {fields.begin() + 4, fields.end()},
+                             static_cast<int>(fields[1]), static_cast<int>(fields[2]), ""};
+    const auto failure = failures.find(std::to_string(record.index));
+    if (failure != failures.end()) record.failure = failure->get<std::string>();
+    data.records.push_back(std::move(record));
   }
   return data;
 }
@@ -167,7 +182,12 @@ nlohmann::json write_ensemble_statistics(const EnsembleData& data, const std::fi
   MergeTimes merge_times;
   std::vector<int> final_counts;
   int squeezes = 0;
+  nlohmann::json failed = nlohmann::json::object();
   for (const auto& record : data.records) {
+    if (!record.failure.empty()) {
+      failed[std::to_string(record.index)] = record.failure;
+      continue;
+    }
     merge_times.push_back(record.merge_times);
     final_counts.push_back(record.final_heaps);
     squeezes += record.squeeze_merges;
@@ -185,6 +205,7 @@ nlohmann::json write_ensemble_statistics(const EnsembleData& data, const std::fi
   summary["merge_distance"] = spec.run.merge_distance;
   summary["final_heaps"] = final_counts;
   summary["squeeze_merges"] = squeezes;
+  summary["failed_realisations"] = failed;  // left out of every statistic above
   summary["units"] = "dimensionless: C = 1, L = 1; times in L^2/C";
   summary["wall_time_s"] = data.wall_time_s;
   write_json_atomically(dir / "summary.json", summary);

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -33,6 +34,7 @@ struct RealisationRecord {
   std::vector<double> merge_times;
   int final_heaps = 0;
   int squeeze_merges = 0;
+  std::string failure;  // why the run stopped early (its merges up to then are kept out of tau_N)
 };
 
 struct EnsembleData {
