@@ -6,9 +6,7 @@
 #include "common/figures.hpp"
 #include "common/tau_statistics.hpp"
 
-#include <algorithm>
 #include <cmath>
-#include <optional>
 #include <string>
 
 namespace nvs::coarsen1d {
