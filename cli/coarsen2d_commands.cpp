@@ -87,7 +87,7 @@ void add_run(CLI::App& group) {
   struct Options {
     ModelOptions model;
     RunOptions run;
-    std::string init, layout = "grid", events_out, trajectory_out;
+    std::string init, layout = "grid", events_out, trajectory_out, heights = "index-reduced";
     int heaps = 0;
     long long seed = -1;
     double every = 0.0;
@@ -103,6 +103,9 @@ void add_run(CLI::App& group) {
   heaps->needs(seed);
   add_model_options(verb, o->model);
   verb->add_option("--rtol", o->run.rtol, "integrator relative tolerance")->capture_default_str();
+  verb->add_option("--heights", o->heights, "index-reduced (heights in the ODE) or newton (solved per right-hand side)")
+      ->capture_default_str();
+  verb->add_flag("--audit", o->run.audit_steps, "evaluate the material constraint at every step (max_material_drift over all steps)");
   verb->add_option("--t-end", o->run.t_end, "stop at this time (default: until the landscape is static)");
   verb->add_option("--events", o->events_out, "write events CSV time,n_before,heap,into");
   auto* trajectory = verb->add_option("--trajectory", o->trajectory_out,
@@ -113,6 +116,7 @@ void add_run(CLI::App& group) {
   verb->callback([o] {
     const ConeModel model = model_from(o->model);
     require_positive(o->run.rtol, "--rtol");
+    o->run.heights = parse_height_method(o->heights, "--heights");
     if (!o->trajectory_out.empty()) require_positive(o->every, "--every");
     std::vector<Cone> cones;
     if (!o->init.empty()) {
@@ -159,7 +163,7 @@ void add_run(CLI::App& group) {
                      {"heaps_initial", cones.size()}, {"steps", result.steps}, {"rhs_evaluations", result.rhs_evaluations},
                      {"newton_iterations", result.newton_iterations}, {"max_material_drift", result.max_material_drift},
                      {"squeeze_merges", result.squeeze_merges},
-                     {"rtol", o->run.rtol}, {"merge_distance", o->run.merge_distance}, {"wall_time_s", result.wall_time_s},
+                     {"rtol", o->run.rtol}, {"heights", to_string(o->run.heights)}, {"merge_distance", o->run.merge_distance}, {"wall_time_s", result.wall_time_s},
                      {"box", model.L}, {"bc", to_string(model.bc)}, {"tan_alpha", model.tan_alpha}, {"C", model.C}};
     std::ostringstream text;
     text << cones.size() << " heaps -> " << result.final_heaps.size() << " at t = " << result.t_final << " ("
@@ -181,7 +185,7 @@ void add_ensemble(CLI::App& group) {
     ModelOptions model;
     EnsembleSpec spec;
     long long seed = -1;
-    std::string layout = "grid", shard = "0/1", fit_range = "3:49", out;
+    std::string layout = "grid", shard = "0/1", fit_range = "3:49", out, heights = "index-reduced";
     bool json = false;
   };
   auto o = std::make_shared<Options>();
@@ -194,6 +198,8 @@ void add_ensemble(CLI::App& group) {
   verb->add_option("--shard", o->shard, "I/K: compute only realisations I, I+K, I+2K, ...")->capture_default_str();
   verb->add_option("--fit-range", o->fit_range, "NMIN:NMAX of the power-law fit")->capture_default_str();
   verb->add_option("--rtol", o->spec.run.rtol, "integrator relative tolerance")->capture_default_str();
+  verb->add_option("--heights", o->heights, "index-reduced (heights in the ODE) or newton (solved per right-hand side)")
+      ->capture_default_str();
   add_model_options(verb, o->model);
   verb->add_option("--out", o->out, "output folder")->required();
   verb->add_flag("--json", o->json, "print summary.json on stdout");
@@ -205,6 +211,7 @@ void add_ensemble(CLI::App& group) {
     spec.seed = static_cast<std::uint64_t>(o->seed);
     spec.layout = parse_layout(o->layout, "--layout");
     require_positive(spec.run.rtol, "--rtol");
+    spec.run.heights = parse_height_method(o->heights, "--heights");
     std::tie(spec.shard_index, spec.shard_count) = parse_shard(o->shard);
     std::tie(spec.fit_min, spec.fit_max) = parse_integer_pair(o->fit_range, ':', "--fit-range");
     if (spec.fit_min < 2 || spec.fit_max <= spec.fit_min) {

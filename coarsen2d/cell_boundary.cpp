@@ -46,6 +46,11 @@ BoundaryCurve neighbour_curve(double dx, double dy, double delta, int neighbour)
 BoundaryCurve wall_curve(double distance, double normal_angle) { return {distance, 1.0, 0.0, normal_angle, -1, 0.0}; }
 
 std::vector<Arc> cell_arcs(const std::vector<BoundaryCurve>& curves, bool open_allowed) {
+  std::vector<double> cos_phi(curves.size()), sin_phi(curves.size());
+  for (std::size_t k = 0; k < curves.size(); ++k) {
+    cos_phi[k] = std::cos(curves[k].phi);
+    sin_phi[k] = std::sin(curves[k].phi);
+  }
   std::vector<double> breaks{-pi};
   for (std::size_t k = 0; k < curves.size(); ++k) {
     const BoundaryCurve& a = curves[k];
@@ -56,17 +61,12 @@ std::vector<Arc> cell_arcs(const std::vector<BoundaryCurve>& curves, bool open_a
     }
     for (std::size_t m = k + 1; m < curves.size(); ++m) {
       const BoundaryCurve& b = curves[m];
-      trig_roots(a.P * b.Q * std::cos(b.phi) - b.P * a.Q * std::cos(a.phi),
-                 a.P * b.Q * std::sin(b.phi) - b.P * a.Q * std::sin(a.phi), b.P * a.R - a.P * b.R, breaks);
+      trig_roots(a.P * b.Q * cos_phi[m] - b.P * a.Q * cos_phi[k], a.P * b.Q * sin_phi[m] - b.P * a.Q * sin_phi[k],
+                 b.P * a.R - a.P * b.R, breaks);
     }
   }
   std::sort(breaks.begin(), breaks.end());
   breaks.push_back(pi);
-  std::vector<double> cos_phi(curves.size()), sin_phi(curves.size());
-  for (std::size_t k = 0; k < curves.size(); ++k) {
-    cos_phi[k] = std::cos(curves[k].phi);
-    sin_phi[k] = std::sin(curves[k].phi);
-  }
   std::vector<Arc> arcs;
   for (std::size_t i = 0; i + 1 < breaks.size(); ++i) {
     const double t0 = breaks[i], t1 = breaks[i + 1];

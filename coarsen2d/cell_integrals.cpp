@@ -146,6 +146,8 @@ void integrate_cell(int i, const std::vector<Site>& sites, const std::vector<int
     if (added) arcs = cell_arcs(curves);
   }
   std::map<int, double> neighbour_derivative;
+  std::map<int, std::array<double, 2>> neighbour_position_derivative;
+  std::map<int, std::array<double, 3>> neighbour_moment_derivative;
   const auto& nodes = rule.nodes();
   const auto& weights = rule.weights();
   for (const Arc& arc : arcs) {
@@ -163,6 +165,9 @@ void integrate_cell(int i, const std::vector<Site>& sites, const std::vector<int
       for (const auto& [a, b] : smooth_partition(rational, t0, t1, static_cast<int>(nodes.size()), quadrature_tolerance)) {
         const double half = 0.5 * (b - a), centre = 0.5 * (a + b);
         double boundary_term = 0.0;
+        std::array<double, 2> own_shift{}, neighbour_shift{};  // int (boundary term) u, int (boundary term) e_j
+        std::array<double, 3> moment_shift{};                  // d(Ic, Is, I3)/dh_i from the moving boundary
+        const double dx = curve.Q * std::cos(curve.phi), dy = curve.Q * std::sin(curve.phi);
         for (std::size_t q = 0; q < nodes.size(); ++q) {
           const auto p = rational.at(centre + half * nodes[q]);
           const double weight = half * weights[q] * p.dtheta_dt;
@@ -175,13 +180,36 @@ void integrate_cell(int i, const std::vector<Site>& sites, const std::vector<int
           cell.volume += weight * (0.5 * me.h * rho2 - s * rho3 / 3.0);
           cell.material += weight * (0.5 * me.h * capped * capped - s * capped * capped * capped / 3.0);
           cell.dM_dh_self += weight * 0.5 * capped * capped;
+          cell.dM_dc_self[0] += weight * 0.5 * s * capped * capped * p.cos_theta;
+          cell.dM_dc_self[1] += weight * 0.5 * s * capped * capped * p.sin_theta;
+          if (owner >= 0) {
+            const double drho_dh = weight * rho * (rho + curve.delta) / (s * curve.P);
+            moment_shift[0] += drho_dh * 2.0 * rho * p.cos_theta;
+            moment_shift[1] += drho_dh * 2.0 * rho * p.sin_theta;
+            moment_shift[2] += drho_dh * 3.0 * rho2;
+          }
           if (owner >= 0 && !below_floor) {
-            boundary_term += weight * (me.h - s * rho) * rho2 * (rho + curve.delta) / (s * curve.P);
+            const double shift = weight * (me.h - s * rho) * rho2 * (rho + curve.delta) / (s * curve.P);
+            boundary_term += shift;
+            own_shift[0] += shift * p.cos_theta;
+            own_shift[1] += shift * p.sin_theta;
+            neighbour_shift[0] += shift * (rho * p.cos_theta - dx) / (rho + curve.delta);
+            neighbour_shift[1] += shift * (rho * p.sin_theta - dy) / (rho + curve.delta);
           }
         }
         if (owner >= 0) {
           cell.dM_dh_self += boundary_term;
           neighbour_derivative[owner] -= boundary_term;
+          auto& to_neighbour = neighbour_position_derivative[owner];
+          for (int k = 0; k < 2; ++k) {
+            cell.dM_dc_self[k] += s * own_shift[k];
+            to_neighbour[k] -= s * neighbour_shift[k];
+          }
+          auto& moments = neighbour_moment_derivative[owner];
+          for (int k = 0; k < 3; ++k) {
+            cell.dI_dh_self[k] += moment_shift[k];
+            moments[k] -= moment_shift[k];
+          }
         }
       }
     }
@@ -189,6 +217,21 @@ void integrate_cell(int i, const std::vector<Site>& sites, const std::vector<int
   for (const auto& [heap, value] : neighbour_derivative) {
     if (heap == me.owner) cell.dM_dh_self += value;  // a periodic image of itself moves with it
     else cell.dM_dh_neighbours.emplace_back(heap, value);
+  }
+  for (const auto& [heap, value] : neighbour_position_derivative) {
+    if (heap == me.owner) {
+      cell.dM_dc_self[0] += value[0];
+      cell.dM_dc_self[1] += value[1];
+    } else {
+      cell.dM_dc_neighbours.emplace_back(heap, value);
+    }
+  }
+  for (const auto& [heap, value] : neighbour_moment_derivative) {
+    if (heap == me.owner) {
+      for (int k = 0; k < 3; ++k) cell.dI_dh_self[k] += value[k];
+    } else {
+      cell.dI_dh_neighbours.emplace_back(heap, value);
+    }
   }
   std::sort(cell.neighbours.begin(), cell.neighbours.end());
   cell.neighbours.erase(std::unique(cell.neighbours.begin(), cell.neighbours.end()), cell.neighbours.end());

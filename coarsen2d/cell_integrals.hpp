@@ -6,7 +6,14 @@
 // and the sparse derivatives of the material with respect to the heights, for the Newton solve of the
 // volume constraints: dM_i/dh_i = (area above the floor) + boundary terms, dM_i/dh_j = -boundary term,
 // with the boundary term int (h_i - tan(alpha) rho) rho d(rho)/dh_i over the arcs shared with j, where
-// d(rho)/dh_i = rho (rho + delta) / (tan(alpha) P) on the hyperbola of neighbour j. Each arc (split
+// d(rho)/dh_i = rho (rho + delta) / (tan(alpha) P) on the hyperbola of neighbour j. The derivatives
+// with respect to the apex positions follow the same way (Leibniz's rule on the cell): moving apex i
+// tilts its own cone, s int_wet u dA with u the unit vector from the apex, and moves the boundary
+// with j by d(rho) = rho (rho + delta) / P (u . dc_i - e_j . dc_j), e_j the unit vector from apex j;
+// walls do not move. They give the index-reduced height equation dM/dh dh/dt = -dM/dc dc/dt
+// (volume_constraint.hpp). The moments Ic, Is, I3 change with the heights only through the moving
+// boundary, int (2 rho cos, 2 rho sin, 3 rho^2) d(rho)/dh: the velocities' response to a height
+// correction (cone_dynamics.hpp). Each arc (split
 // where it crosses the floor circle rho = w) is a smooth conic piece, integrated by Gauss-Legendre
 // quadrature of a chosen order on a partition of the arc set by the distance to the curve's pole. The thesis prints the volume as int (h - r_v tan(alpha)) r_v^2 / 2,
 // which is the volume minus tan(alpha) I3 / 6; the expression above is the volume under the cone.
@@ -14,6 +21,7 @@
 
 #include "coarsen2d/cone_landscape.hpp"
 
+#include <array>
 #include <utility>
 #include <vector>
 
@@ -25,6 +33,10 @@ struct CellIntegrals {
   double volume = 0.0, material = 0.0;
   double dM_dh_self = 0.0;
   std::vector<std::pair<int, double>> dM_dh_neighbours;  // (heap, dM_i/dh_heap), heap != i
+  std::array<double, 2> dM_dc_self{};                     // dM_i/d(x_i, y_i)
+  std::vector<std::pair<int, std::array<double, 2>>> dM_dc_neighbours;  // (heap, dM_i/d(x, y)_heap), heap != i
+  std::array<double, 3> dI_dh_self{};                                   // d(Ic, Is, I3)_i/dh_i
+  std::vector<std::pair<int, std::array<double, 3>>> dI_dh_neighbours;  // (heap, d(Ic, Is, I3)_i/dh_heap)
   std::vector<int> neighbours;                           // heaps sharing a boundary inside the box, sorted
 };
 

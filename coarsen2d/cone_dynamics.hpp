@@ -1,9 +1,16 @@
 // One realisation of the 2D coarsening model (thesis section 4.8; SPEC.md section 5):
 //   apexes move by eq. 4.8-4.9, dx_i/dt = -C Ic_i / I3_i, dy_i/dt = -C Is_i / I3_i;
-//   heights follow from each heap's material, held fixed between events (volume_constraint.hpp);
+//   heights follow from each heap's material, held fixed between events (volume_constraint.hpp),
+//   by one of two methods (measured in docs/coarsen2d.md):
+//   - index-reduced (default): the heights join the apexes in the ODE, dh/dt from the differentiated
+//     constraint; each right-hand side corrects the integrated heights onto the constraint by one
+//     linearised Newton step (and the velocities with them), so one cell computation and one
+//     sparse factorisation suffice away from merges; after every merge the heights are solved anew;
+//   - newton: the ODE holds the apexes only and every right-hand side solves the constraint by
+//     Newton's method to 1e-10 (two to four cell computations);
 //   integrated by SUNDIALS CVODE (Adams-Moulton, fixed-point iteration: one or two right-hand sides per
-//   step, each a height solve; a failed solve at a trial point is retried with a smaller step), with
-//   its root finding for events:
+//   step; a trial point where a heap is hidden is retried with a smaller step), with its root finding
+//   for events:
 //   - merge: two neighbouring apexes meet. Measured (docs/coarsen2d.md): a small heap approaching a
 //     larger one under a fixed material is pushed up until the two heights agree as the apexes meet,
 //     at a finite closing speed; it never becomes hidden. The event is the apex distance falling to
@@ -24,11 +31,20 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace nvs::coarsen2d {
 
+enum class HeightMethod { index_reduced, newton };
+
+HeightMethod parse_height_method(std::string_view text, std::string_view option);
+std::string to_string(HeightMethod method);
+
 struct RunOptions {
+  HeightMethod heights = HeightMethod::index_reduced;
+  double height_tolerance_ratio = 1.0;  // heights' tolerance relative to rtol (index-reduced: they only predict)
+  bool audit_steps = false;              // evaluate the constraint at every step (newton: always)
   double rtol = 1e-8;                                    // CVODE relative tolerance (absolute: rtol 1e-3 L)
   double t_end = std::numeric_limits<double>::infinity();  // stop here if heaps remain
   double merge_distance = 1e-4;                          // apex distance of a merge, relative to L
@@ -55,7 +71,8 @@ struct RunResult {
   std::vector<HeapState> final_heaps;  // at t_end or after the last merge
   double t_final = 0.0;
   long long steps = 0, rhs_evaluations = 0, newton_iterations = 0;
-  double max_material_drift = 0.0;  // largest relative |M_i - M_i^0| seen at the integrator's steps
+  double max_material_drift = 0.0;  // largest relative |M_i - M_i^0| seen: at every step with
+                                    // newton or audit_steps, else at every merge and trajectory sample
   int squeeze_merges = 0;           // merges where the heights could no longer hold the materials
   double wall_time_s = 0.0;
 };

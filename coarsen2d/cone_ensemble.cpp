@@ -22,7 +22,7 @@ nlohmann::json spec_json(const EnsembleSpec& s) {
   return {{"runs", s.runs}, {"heaps", s.heaps}, {"layout", to_string(s.layout)}, {"seed", s.seed},
           {"shard", {s.shard_index, s.shard_count}}, {"fit_range", {s.fit_min, s.fit_max}}, {"L", s.model.L},
           {"bc", to_string(s.model.bc)}, {"tan_alpha", s.model.tan_alpha}, {"C", s.model.C}, {"rtol", s.run.rtol},
-          {"merge_distance", s.run.merge_distance}};
+          {"heights", to_string(s.run.heights)}, {"merge_distance", s.run.merge_distance}};
 }
 
 EnsembleSpec spec_from_json(const nlohmann::json& j, const std::filesystem::path& file) {
@@ -41,6 +41,7 @@ EnsembleSpec spec_from_json(const nlohmann::json& j, const std::filesystem::path
     s.model.tan_alpha = j.at("tan_alpha").get<double>();
     s.model.C = j.at("C").get<double>();
     s.run.rtol = j.at("rtol").get<double>();
+    s.run.heights = parse_height_method(j.at("heights").get<std::string>(), file.string() + ": heights");
     s.run.merge_distance = j.at("merge_distance").get<double>();
     return s;
   } catch (const nlohmann::json::exception& e) {
@@ -202,6 +203,7 @@ nlohmann::json write_ensemble_statistics(const EnsembleData& data, const std::fi
   summary["L"] = spec.model.L;
   summary["integrator"] = "cvode-adams";
   summary["rtol"] = spec.run.rtol;
+  summary["heights"] = to_string(spec.run.heights);
   summary["merge_distance"] = spec.run.merge_distance;
   summary["final_heaps"] = final_counts;
   summary["squeeze_merges"] = squeezes;

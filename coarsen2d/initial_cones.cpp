@@ -14,6 +14,17 @@ constexpr double height_spread = 0.05;                // +- this times the mean 
 constexpr double base_reach = 2.0;                    // cone radius of the base height, in mean spacings
 constexpr double min_separation = 0.35;               // random layout, in mean spacings
 constexpr int max_draws_per_heap = 100000;
+constexpr int max_grid_draws = 1000;
+
+// True if some apex lies on or under another cone (then it has no cell: it is not a heap).
+bool any_hidden(const std::vector<Cone>& cones, double tan_alpha) {
+  for (const Cone& a : cones) {
+    for (const Cone& b : cones) {
+      if (&a != &b && b.h - tan_alpha * std::hypot(a.x - b.x, a.y - b.y) >= a.h) return true;
+    }
+  }
+  return false;
+}
 
 // Positions of n apexes along [0, L]: gaps uniform in (gap_low, gap_high), the end gaps halved,
 // rescaled to sum to L.
@@ -56,16 +67,24 @@ std::vector<Cone> initial_cones(int heaps, Layout layout, std::uint64_t seed, st
     if (n * n != heaps) {
       throw InputError("--heaps = " + std::to_string(heaps) + ": the grid layout needs a perfect square (49, 100, 400, ...)");
     }
-    std::vector<std::vector<double>> rows, columns;
-    for (int j = 0; j < n; ++j) rows.push_back(perturbed_row(n, model.L, stream));
-    for (int i = 0; i < n; ++i) columns.push_back(perturbed_row(n, model.L, stream));
-    for (int j = 0; j < n; ++j) {
-      for (int i = 0; i < n; ++i) {
-        cones.push_back({rows[static_cast<std::size_t>(j)][static_cast<std::size_t>(i)],
-                         columns[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)], height()});
+    // Rows and columns are perturbed independently, so two diagonal neighbours can come close
+    // enough for one to start hidden under the other (from N0 ~ 400 on); such a draw is rejected
+    // and the next one from the same stream taken (documented in docs/coarsen2d.md).
+    for (int draw = 0; draw < max_grid_draws; ++draw) {
+      std::vector<std::vector<double>> rows, columns;
+      for (int j = 0; j < n; ++j) rows.push_back(perturbed_row(n, model.L, stream));
+      for (int i = 0; i < n; ++i) columns.push_back(perturbed_row(n, model.L, stream));
+      cones.clear();
+      for (int j = 0; j < n; ++j) {
+        for (int i = 0; i < n; ++i) {
+          cones.push_back({rows[static_cast<std::size_t>(j)][static_cast<std::size_t>(i)],
+                           columns[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)], height()});
+        }
       }
+      if (!any_hidden(cones, model.tan_alpha)) return cones;
     }
-    return cones;
+    throw InputError("--heaps = " + std::to_string(heaps) + ": " + std::to_string(max_grid_draws) +
+                     " draws of the perturbed grid all started with a cone hidden under a neighbour");
   }
   const double min_distance = min_separation * spacing;
   for (int k = 0; k < heaps; ++k) {

@@ -23,10 +23,6 @@ constexpr int max_halvings = 40;
 constexpr int max_lifts = 5;
 constexpr double lift_fraction = 1e-9;  // of L, in height units times tan(alpha)
 
-}  // namespace
-
-namespace {
-
 bool any_hidden(const std::vector<CellIntegrals>& cells) {
   return std::any_of(cells.begin(), cells.end(), [](const CellIntegrals& c) { return c.hidden; });
 }
@@ -52,6 +48,57 @@ void lift_hidden(std::vector<Cone>& cones, std::vector<CellIntegrals>& cells, co
 
 }  // namespace
 
+struct ConstraintLinearisation::Factors {
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
+
+  Eigen::VectorXd solve(const Eigen::VectorXd& rhs) {
+    Eigen::VectorXd x = lu.solve(rhs);
+    if (lu.info() != Eigen::Success) throw SolverError("heights: SparseLU solve failed");
+    return x;
+  }
+};
+
+ConstraintLinearisation::ConstraintLinearisation(const std::vector<CellIntegrals>& cells)
+    : cells_(cells), factors_(std::make_unique<Factors>()) {
+  const int n = static_cast<int>(cells.size());
+  std::vector<Eigen::Triplet<double>> entries;
+  for (int i = 0; i < n; ++i) {
+    const CellIntegrals& c = cells[static_cast<std::size_t>(i)];
+    if (c.hidden) throw SolverError("heights: heap " + std::to_string(i) + " is hidden under a neighbour and cannot hold its material");
+    entries.emplace_back(i, i, c.dM_dh_self);
+    for (const auto& [j, value] : c.dM_dh_neighbours) entries.emplace_back(i, j, value);
+  }
+  Eigen::SparseMatrix<double> jacobian(n, n);
+  jacobian.setFromTriplets(entries.begin(), entries.end());
+  factors_->lu.compute(jacobian);
+  if (factors_->lu.info() != Eigen::Success) {
+    throw SolverError("heights: the Jacobian dM/dh is singular (" + factors_->lu.lastErrorMessage() + ")");
+  }
+}
+
+ConstraintLinearisation::~ConstraintLinearisation() = default;
+
+std::vector<double> ConstraintLinearisation::height_correction(const std::vector<double>& materials) const {
+  Eigen::VectorXd residual(static_cast<Eigen::Index>(cells_.size()));
+  for (std::size_t i = 0; i < cells_.size(); ++i) residual[static_cast<Eigen::Index>(i)] = materials[i] - cells_[i].material;
+  const Eigen::VectorXd step = factors_->solve(residual);
+  return {step.data(), step.data() + step.size()};
+}
+
+std::vector<double> ConstraintLinearisation::height_rates(const std::vector<double>& apex_velocities) const {
+  Eigen::VectorXd rhs(static_cast<Eigen::Index>(cells_.size()));
+  for (std::size_t i = 0; i < cells_.size(); ++i) {
+    const CellIntegrals& c = cells_[i];
+    double rate = c.dM_dc_self[0] * apex_velocities[2 * i] + c.dM_dc_self[1] * apex_velocities[2 * i + 1];
+    for (const auto& [k, d] : c.dM_dc_neighbours) {
+      rate += d[0] * apex_velocities[2 * static_cast<std::size_t>(k)] + d[1] * apex_velocities[2 * static_cast<std::size_t>(k) + 1];
+    }
+    rhs[static_cast<Eigen::Index>(i)] = -rate;
+  }
+  const Eigen::VectorXd rates = factors_->solve(rhs);
+  return {rates.data(), rates.data() + rates.size()};
+}
+
 HeightSolve solve_heights(std::vector<Cone>& cones, const std::vector<double>& materials, const ConeModel& model,
                           const CellOptions& cell_options, const HeightSolveOptions& options) {
   const int n = static_cast<int>(cones.size());
@@ -62,7 +109,6 @@ HeightSolve solve_heights(std::vector<Cone>& cones, const std::vector<double>& m
   for (int iteration = 0;; ++iteration) {
     double worst = 0.0;
     int worst_heap = 0;
-    Eigen::VectorXd residual(n);
     for (int i = 0; i < n; ++i) {
       const CellIntegrals& c = result.cells[static_cast<std::size_t>(i)];
       if (c.hidden) {
@@ -70,8 +116,7 @@ HeightSolve solve_heights(std::vector<Cone>& cones, const std::vector<double>& m
                           format_double(cones[static_cast<std::size_t>(i)].h) + " and cannot hold its material " +
                           format_double(materials[static_cast<std::size_t>(i)]));
       }
-      residual[i] = c.material - materials[static_cast<std::size_t>(i)];
-      const double relative = std::abs(residual[i]) / materials[static_cast<std::size_t>(i)];
+      const double relative = std::abs(c.material - materials[static_cast<std::size_t>(i)]) / materials[static_cast<std::size_t>(i)];
       if (relative > worst) {
         worst = relative;
         worst_heap = i;
@@ -86,30 +131,16 @@ HeightSolve solve_heights(std::vector<Cone>& cones, const std::vector<double>& m
                         " iterations; heap " + std::to_string(worst_heap) + " keeps a relative material residual " +
                         format_double(worst));
     }
-    std::vector<Eigen::Triplet<double>> entries;
-    for (int i = 0; i < n; ++i) {
-      const CellIntegrals& c = result.cells[static_cast<std::size_t>(i)];
-      entries.emplace_back(i, i, c.dM_dh_self);
-      for (const auto& [j, value] : c.dM_dh_neighbours) entries.emplace_back(i, j, value);
-    }
-    Eigen::SparseMatrix<double> jacobian(n, n);
-    jacobian.setFromTriplets(entries.begin(), entries.end());
-    Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
-    lu.compute(jacobian);
-    if (lu.info() != Eigen::Success) {
-      throw SolverError("heights: the Jacobian dM/dh is singular (" + lu.lastErrorMessage() + ")");
-    }
-    const Eigen::VectorXd step = lu.solve(residual);
-    if (lu.info() != Eigen::Success) throw SolverError("heights: SparseLU solve failed");
+    const std::vector<double> correction = ConstraintLinearisation(result.cells).height_correction(materials);
     double scale = 1.0;
     for (int i = 0; i < n; ++i) {
       const double limit = max_relative_step * cones[static_cast<std::size_t>(i)].h;
-      if (std::abs(step[i]) > limit) scale = std::min(scale, limit / std::abs(step[i]));
+      if (std::abs(correction[static_cast<std::size_t>(i)]) > limit) scale = std::min(scale, limit / std::abs(correction[static_cast<std::size_t>(i)]));
     }
     // Backtrack while the step would hide a heap.
     std::vector<Cone> trial = cones;
     for (int halving = 0;; ++halving) {
-      for (int i = 0; i < n; ++i) trial[static_cast<std::size_t>(i)].h = cones[static_cast<std::size_t>(i)].h - scale * step[i];
+      for (int i = 0; i < n; ++i) trial[static_cast<std::size_t>(i)].h = cones[static_cast<std::size_t>(i)].h + scale * correction[static_cast<std::size_t>(i)];
       result.cells = cone_cells(trial, model, cell_options);
       if (!any_hidden(result.cells)) break;
       if (halving >= max_halvings) {

@@ -4,10 +4,16 @@
 // Jacobian dM_i/dh_j (neighbours only; column sums are the areas above the floor, so it is well posed
 // while every heap has a cell), factorised by Eigen's SparseLU. Cost per iteration O(N log N) for the
 // cells plus the sparse factorisation.
+//
+// The same constraint differentiated in time (index reduction) gives the heights' rates from the
+// apexes' velocities: sum_j dM_i/dh_j dh_j/dt = -sum_k dM_i/dc_k . dc_k/dt, and linearised at a
+// nearby state it gives the Newton correction of the heights; both from one sparse factorisation
+// (ConstraintLinearisation), used by the index-reduced dynamics of cone_dynamics.hpp.
 #pragma once
 
 #include "coarsen2d/cell_integrals.hpp"
 
+#include <memory>
 #include <vector>
 
 namespace nvs::coarsen2d {
@@ -27,5 +33,25 @@ struct HeightSolveOptions {
 // (its cone hidden: its material cannot be held).
 HeightSolve solve_heights(std::vector<Cone>& cones, const std::vector<double>& materials, const ConeModel& model,
                           const CellOptions& cell_options, const HeightSolveOptions& options = {});
+
+// dM/dh at one state, factorised; SolverError if a heap is hidden or the matrix singular. Holds a
+// reference to the cells.
+class ConstraintLinearisation {
+ public:
+  explicit ConstraintLinearisation(const std::vector<CellIntegrals>& cells);
+  ~ConstraintLinearisation();
+  ConstraintLinearisation(const ConstraintLinearisation&) = delete;
+  ConstraintLinearisation& operator=(const ConstraintLinearisation&) = delete;
+
+  // The Newton correction dh = -(dM/dh)^-1 (M - M^0) of the heights.
+  std::vector<double> height_correction(const std::vector<double>& materials) const;
+  // dh/dt holding every material for apex velocities (2 per heap, x then y).
+  std::vector<double> height_rates(const std::vector<double>& apex_velocities) const;
+
+ private:
+  struct Factors;
+  const std::vector<CellIntegrals>& cells_;
+  std::unique_ptr<Factors> factors_;
+};
 
 }  // namespace nvs::coarsen2d

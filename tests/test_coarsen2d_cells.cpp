@@ -20,6 +20,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -155,11 +156,61 @@ TEST_CASE("coarsen2d cells: material derivatives against finite differences", "[
       INFO("dM_" << i << "/dh_" << j);
       CHECK(std::abs(analytic - fd) < 1e-7 * cells[j].dM_dh_self);
       column += analytic;
+      // The moments of eq. 4.8-4.9 move with the boundary only.
+      std::array<double, 3> moments = i == j ? cells[i].dI_dh_self : std::array<double, 3>{};
+      for (const auto& [k, value] : cells[i].dI_dh_neighbours) {
+        if (static_cast<std::size_t>(k) == j) moments = value;
+      }
+      const std::array<double, 3> fd_moments{(cu[i].Ic - cd[i].Ic) / (2.0 * step), (cu[i].Is - cd[i].Is) / (2.0 * step),
+                                             (cu[i].I3 - cd[i].I3) / (2.0 * step)};
+      for (std::size_t m = 0; m < 3; ++m) {
+        INFO("moment " << m);
+        CHECK(std::abs(moments[m] - fd_moments[m]) < 1e-7 * std::abs(cells[i].dI_dh_self[2]));
+      }
     }
     // The whole landscape's material gains the area where heap j is on top and above the floor: its
     // cell area when no part of the cell lies under the floor (material = signed volume).
     if (std::abs(cells[j].material - cells[j].volume) < 1e-15) CHECK(column == Approx(cells[j].area).epsilon(1e-10));
     else CHECK(column < cells[j].area);
+  }
+}
+
+TEST_CASE("coarsen2d cells: material derivatives in the apex positions against finite differences", "[coarsen2d]") {
+  // The boundary terms of dM/dc (the moving hyperbolas) and the tilt of the heap's own cone, each
+  // checked against central differences of the quadrature's material; with walls (fixed, no boundary
+  // term) and periodic images (which move with their heap).
+  for (const BoxBoundary bc : {BoxBoundary::walls, BoxBoundary::periodic}) {
+    ConeModel model;
+    model.bc = bc;
+    const std::vector<Cone> cones{{0.2, 0.3, 0.15}, {0.7, 0.6, 0.2}, {0.5, 0.8, 0.12}, {0.85, 0.15, 0.12},
+                                  {0.4, 0.45, 0.18}, {0.15, 0.85, 0.05}};
+    const auto cells = cone_cells(cones, model);
+    for (const auto& c : cells) REQUIRE(!c.hidden);
+    const double step = 1e-6;
+    std::array<double, 2> rigid_shift{};
+    for (std::size_t j = 0; j < cones.size(); ++j) {
+      for (int axis = 0; axis < 2; ++axis) {
+        auto up = cones, down = cones;
+        (axis == 0 ? up[j].x : up[j].y) += step;
+        (axis == 0 ? down[j].x : down[j].y) -= step;
+        const auto cu = cone_cells(up, model), cd = cone_cells(down, model);
+        for (std::size_t i = 0; i < cones.size(); ++i) {
+          const double fd = (cu[i].material - cd[i].material) / (2.0 * step);
+          double analytic = i == j ? cells[i].dM_dc_self[static_cast<std::size_t>(axis)] : 0.0;
+          for (const auto& [k, value] : cells[i].dM_dc_neighbours) {
+            if (static_cast<std::size_t>(k) == j) analytic = value[static_cast<std::size_t>(axis)];
+          }
+          INFO(to_string(bc) << ": dM_" << i << "/d" << (axis == 0 ? "x_" : "y_") << j);
+          CHECK(std::abs(analytic - fd) < 1e-7 * cells[j].dM_dh_self);
+          rigid_shift[static_cast<std::size_t>(axis)] += analytic;
+        }
+      }
+    }
+    // In a periodic box, moving every heap together translates the landscape: no material changes.
+    if (bc == BoxBoundary::periodic) {
+      CHECK(std::abs(rigid_shift[0]) < 1e-12);
+      CHECK(std::abs(rigid_shift[1]) < 1e-12);
+    }
   }
 }
 

@@ -2,8 +2,12 @@
 // (1) a small heap approaching a larger one merges at an apex meeting: the merge time recorded at
 //     merge distances 1e-3 L and 1e-4 L agrees to 1e-5 relative (the extrapolation to the meeting is
 //     second order), the heights agree at the meeting, and the material is conserved;
-// (2) material: conserved between merges to 1e-9 relative at every step, and in total through the
-//     merges of a 16-heap run (the final materials sum to the initial ones);
+// (2) material: conserved between merges to 1e-9 relative at every step (audited: the cells
+//     recomputed at the heights the dynamics used), and in total through the merges of a 16-heap
+//     run (the final materials sum to the initial ones), with either height method;
+// (2b) the two height methods (index-reduced ODE, Newton per right-hand side) give the same merges
+//     at the same times, to the sensitivity of the coarsening to the integrator's errors;
+// (2c) N0 = 2,000: a short stretch of a random start keeps every heap's material;
 // (3) symmetric states stay put: four equal heaps on a square lattice do not move, a single heap
 //     ends the run at once;
 // (4) the drawn initial states: perturbed grid and random layout inside the box, no cone hidden,
@@ -25,7 +29,11 @@ using namespace nvs::coarsen2d;
 TEST_CASE("coarsen2d run: a small heap meets a larger one", "[coarsen2d]") {
   const ConeModel model;
   const std::vector<Cone> pair{{0.4, 0.5, 0.10}, {0.6, 0.5, 0.14}};
+  const HeightMethod method = GENERATE(HeightMethod::index_reduced, HeightMethod::newton);
+  INFO(to_string(method));
   RunOptions coarse, fine;
+  coarse.heights = fine.heights = method;
+  fine.audit_steps = true;
   coarse.merge_distance = 1e-3;
   fine.merge_distance = 1e-4;
   const RunResult a = simulate_cones(pair, model, coarse), b = simulate_cones(pair, model, fine);
@@ -45,13 +53,57 @@ TEST_CASE("coarsen2d run: material is conserved between and through merges", "[c
   const std::vector<Cone> initial = initial_cones(16, Layout::grid, 5, 0, model);
   double total = 0.0;
   for (const auto& c : cone_cells(initial, model)) total += c.material;
-  const RunResult r = simulate_cones(initial, model, {});
+  const HeightMethod method = GENERATE(HeightMethod::index_reduced, HeightMethod::newton);
+  INFO(to_string(method));
+  RunOptions options;
+  options.heights = method;
+  options.audit_steps = true;
+  const RunResult r = simulate_cones(initial, model, options);
   CHECK(r.events.size() + r.final_heaps.size() == 16);
   CHECK(r.max_material_drift < 1e-9);
   double final_total = 0.0;
   for (const auto& h : r.final_heaps) final_total += h.material;
   CHECK(final_total == Approx(total).epsilon(1e-13));
   for (std::size_t k = 1; k < r.events.size(); ++k) CHECK(r.events[k].time >= r.events[k - 1].time);
+}
+
+TEST_CASE("coarsen2d run: the two height methods give the same merges", "[coarsen2d]") {
+  const ConeModel model;
+  const std::vector<Cone> initial = initial_cones(25, Layout::grid, 2, 0, model);
+  RunOptions reduced, newton;
+  reduced.rtol = newton.rtol = 1e-10;
+  newton.heights = HeightMethod::newton;
+  const RunResult a = simulate_cones(initial, model, reduced), b = simulate_cones(initial, model, newton);
+  REQUIRE(a.events.size() == b.events.size());
+  for (std::size_t k = 0; k < a.events.size(); ++k) {
+    INFO("merge " << k);
+    CHECK(a.events[k].heap == b.events[k].heap);
+    CHECK(a.events[k].into == b.events[k].into);
+    CHECK(std::abs(a.events[k].time - b.events[k].time) < 1e-7 * b.events[k].time);  // measured 1.3e-8
+  }
+}
+
+TEST_CASE("coarsen2d run: N0 = 2,000 keeps every heap's material", "[coarsen2d]") {
+  const ConeModel model;
+  const std::vector<Cone> initial = initial_cones(2000, Layout::random, 1, 0, model);
+  const auto cells = cone_cells(initial, model);
+  double area = 0.0;
+  for (const auto& c : cells) area += c.area;
+  CHECK(area == Approx(1.0).epsilon(1e-10));
+  RunOptions options;
+  options.t_end = 2e-6;  // a few steps: the time scale of one cell is L^2 / (N0 C) = 5e-4
+  options.audit_steps = true;
+  const RunResult r = simulate_cones(initial, model, options);
+  CHECK(r.t_final == options.t_end);
+  CHECK(r.steps > 0);
+  CHECK(r.max_material_drift < 1e-9);
+  REQUIRE(r.final_heaps.size() + r.events.size() == 2000);
+  double moved = 0.0;
+  for (const auto& h : r.final_heaps) {
+    const Cone& start = initial[static_cast<std::size_t>(h.id)];
+    moved = std::max(moved, std::hypot(h.cone.x - start.x, h.cone.y - start.y));
+  }
+  CHECK(moved > 0.0);
 }
 
 TEST_CASE("coarsen2d run: symmetric states stay put", "[coarsen2d]") {
