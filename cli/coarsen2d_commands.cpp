@@ -7,14 +7,17 @@
 #include "coarsen2d/cone_dynamics.hpp"
 #include "coarsen2d/cone_ensemble.hpp"
 #include "coarsen2d/initial_cones.hpp"
+#include "coarsen2d/snapshots.hpp"
 #include "common/atomic_file.hpp"
 #include "common/csv_table.hpp"
 #include "common/figures.hpp"
+#include "common/number_format.hpp"
 
 #include <chrono>
 #include <filesystem>
-#include <tuple>
+#include <iostream>
 #include <memory>
+#include <tuple>
 #include <sstream>
 
 namespace nvs::cli {
@@ -87,7 +90,7 @@ void add_run(CLI::App& group) {
   struct Options {
     ModelOptions model;
     RunOptions run;
-    std::string init, layout = "grid", events_out, trajectory_out, heights = "index-reduced";
+    std::string init, layout = "grid", events_out, trajectory_out, snapshots_out, heights = "index-reduced";
     int heaps = 0;
     long long seed = -1;
     double every = 0.0;
@@ -111,6 +114,8 @@ void add_run(CLI::App& group) {
   auto* trajectory = verb->add_option("--trajectory", o->trajectory_out,
                                       "write CSV t,heap,x,y,h,area at the first step past each multiple of --every (and FILE.png)");
   auto* every = verb->add_option("--every", o->every, "trajectory output interval");
+  verb->add_option("--snapshots", o->snapshots_out,
+                   "write top views (cells, apexes, velocities) at N0, N0/2, N0/4, N0/8 heaps into this folder");
   trajectory->needs(every);
   verb->add_flag("--json", o->json, "print the result as one JSON object");
   verb->callback([o] {
@@ -140,7 +145,9 @@ void add_run(CLI::App& group) {
         while (next_output <= t) next_output += o->every;
       };
     }
+    if (!o->snapshots_out.empty()) ensure_directory(o->snapshots_out, "--snapshots");
     const RunResult result = simulate_cones(cones, model, o->run, observer);
+    if (!o->snapshots_out.empty()) write_snapshots(cones, model, o->run, o->snapshots_out);
     CsvText events_csv({"time", "n_before", "heap", "into"});
     nlohmann::json events = nlohmann::json::array();
     for (const auto& e : result.events) {
@@ -222,6 +229,14 @@ void add_ensemble(CLI::App& group) {
     const EnsembleData data = run_ensemble(spec);
     write_ensemble_raw(data, o->out);
     const nlohmann::json summary = write_ensemble_statistics(data, o->out);
+    if (spec.shard_index == 0) {
+      // Realisation 0 belongs to shard 0: its top views, as thesis Fig. 4.12 e-h.
+      try {
+        write_snapshots(initial_cones(spec.heaps, spec.layout, spec.seed, 0, spec.model), spec.model, spec.run, o->out);
+      } catch (const SolverError& e) {
+        std::cerr << "warning: no snapshots of realisation 0: " << e.what() << "\n";
+      }
+    }
     report(o->json, summary, summary_text(summary));
   });
 }
@@ -243,6 +258,15 @@ void add_combine(CLI::App& group) {
     ensure_directory(o->out, "--out");
     write_ensemble_raw(data, o->out);
     const nlohmann::json summary = write_ensemble_statistics(data, o->out);
+    for (const auto& dir : dirs) {
+      if (!std::filesystem::exists(dir / "snapshot_heaps.csv")) continue;
+      for (const char* table : {"snapshot_cells.csv", "snapshot_heaps.csv"}) {
+        std::filesystem::copy_file(dir / table, std::filesystem::path(o->out) / table,
+                                   std::filesystem::copy_options::overwrite_existing);
+      }
+      render_figures("coarsen2d_snapshots", o->out, {{"box", format_double(data.spec.model.L)}});
+      break;
+    }
     report(o->json, summary, summary_text(summary));
   });
 }
@@ -256,6 +280,7 @@ void add_coarsen2d_commands(CLI::App& app) {
   add_run(*group);
   add_ensemble(*group);
   add_combine(*group);
+  add_coarsen2d_work_precision_command(*group);
 }
 
 }  // namespace nvs::cli

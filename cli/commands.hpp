@@ -17,6 +17,8 @@ void add_work_precision_command(CLI::App& coarsen1d);
 void add_coarsen1d_fit_c_command(CLI::App& coarsen1d);
 
 void add_coarsen2d_commands(CLI::App& app);
+// Verb `nvs coarsen2d work-precision` (cli/coarsen2d_work_precision.cpp).
+void add_coarsen2d_work_precision_command(CLI::App& coarsen2d);
 
 void add_plate_commands(CLI::App& app);
 

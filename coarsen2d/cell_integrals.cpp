@@ -118,33 +118,46 @@ double relative_angle(double theta, double phi) {
   return psi;
 }
 
-void integrate_cell(int i, const std::vector<Site>& sites, const std::vector<int>& candidates, const ConeModel& model,
-                    const GaussLegendre& rule, double quadrature_tolerance, CellIntegrals& cell) {
-  const Site& me = sites[static_cast<std::size_t>(i)];
-  const double s = model.tan_alpha, w = me.h / s;
+struct CellBoundary {
   std::vector<BoundaryCurve> curves;
+  std::vector<Arc> arcs;
+};
+
+// The boundary of site i's cell among its candidate neighbours (and the walls it reaches).
+CellBoundary boundary_of(int i, const std::vector<Site>& sites, const std::vector<int>& candidates, const ConeModel& model) {
+  const Site& me = sites[static_cast<std::size_t>(i)];
+  const double s = model.tan_alpha;
+  CellBoundary b;
   for (int j : candidates) {
     const Site& other = sites[static_cast<std::size_t>(j)];
     const double dx = other.x - me.x, dy = other.y - me.y, delta = (other.h - me.h) / s;
     if (std::hypot(dx, dy) <= -delta) continue;  // j lies under cone i
-    curves.push_back(neighbour_curve(dx, dy, delta, j));
+    b.curves.push_back(neighbour_curve(dx, dy, delta, j));
   }
-  std::vector<Arc> arcs = cell_arcs(curves, model.bc == BoxBoundary::walls);
+  b.arcs = cell_arcs(b.curves, model.bc == BoxBoundary::walls);
   if (model.bc == BoxBoundary::walls) {
     // A wall matters only if the cell reaches it: interior cells are closed by their neighbours
     // within a distance smaller than every wall's (most cells, and a third of the curve pairs).
     const std::vector<BoundaryCurve> walls{wall_curve(me.x, pi), wall_curve(model.L - me.x, 0.0),
                                            wall_curve(me.y, -0.5 * pi), wall_curve(model.L - me.y, 0.5 * pi)};
-    const double reach = arcs.empty() ? std::numeric_limits<double>::infinity() : largest_radius(curves, arcs);
+    const double reach = b.arcs.empty() ? std::numeric_limits<double>::infinity() : largest_radius(b.curves, b.arcs);
     bool added = false;
     for (const BoundaryCurve& wall : walls) {
       if (wall.P < reach) {
-        curves.push_back(wall);
+        b.curves.push_back(wall);
         added = true;
       }
     }
-    if (added) arcs = cell_arcs(curves);
+    if (added) b.arcs = cell_arcs(b.curves);
   }
+  return b;
+}
+
+void integrate_cell(int i, const std::vector<Site>& sites, const std::vector<int>& candidates, const ConeModel& model,
+                    const GaussLegendre& rule, double quadrature_tolerance, CellIntegrals& cell) {
+  const Site& me = sites[static_cast<std::size_t>(i)];
+  const double s = model.tan_alpha, w = me.h / s;
+  const auto [curves, arcs] = boundary_of(i, sites, candidates, model);
   std::map<int, double> neighbour_derivative;
   std::map<int, std::array<double, 2>> neighbour_position_derivative;
   std::map<int, std::array<double, 3>> neighbour_moment_derivative;
@@ -260,6 +273,30 @@ std::vector<CellIntegrals> cone_cells(const std::vector<Cone>& cones, const Cone
                    options.quadrature_tolerance, cells[i]);
   }
   return cells;
+}
+
+std::vector<std::vector<std::array<double, 2>>> cell_outlines(const std::vector<Cone>& cones, const ConeModel& model,
+                                                             int points_per_arc) {
+  const std::vector<Site> sites = sites_of(cones, model);
+  std::vector<WeightedSite> weighted;
+  for (const Site& site : sites) weighted.push_back({site.x, site.y, site.h / model.tan_alpha});
+  const NeighbourGraph graph = apollonius_neighbours(weighted);
+  std::vector<std::vector<std::array<double, 2>>> outlines(cones.size());
+  for (std::size_t i = 0; i < cones.size(); ++i) {
+    if (graph.hidden[i]) continue;
+    const auto [curves, arcs] = boundary_of(static_cast<int>(i), sites, graph.neighbours[i], model);
+    for (const Arc& arc : arcs) {
+      const BoundaryCurve& curve = curves[static_cast<std::size_t>(arc.curve)];
+      // Both ends of every arc: at a corner apex the walls' arcs degenerate to the apex itself.
+      for (int k = 0; k <= points_per_arc; ++k) {
+        const double theta = arc.theta0 + (arc.theta1 - arc.theta0) * k / points_per_arc;
+        const double rho = curve.rho(theta);
+        if (!std::isfinite(rho)) continue;  // the end of a wall through the apex, where rho is 0 / 0
+        outlines[i].push_back({cones[i].x + rho * std::cos(theta), cones[i].y + rho * std::sin(theta)});
+      }
+    }
+  }
+  return outlines;
 }
 
 std::pair<double, double> peak_velocity(const CellIntegrals& cell, double C) {

@@ -47,6 +47,11 @@ struct CellOptions {
 
 std::vector<CellIntegrals> cone_cells(const std::vector<Cone>& cones, const ConeModel& model, const CellOptions& options = {});
 
+// The boundary of every cone's cell as a closed polygon (first vertex not repeated), points_per_arc + 1
+// points on each boundary arc (its two ends included), for figures; empty for a hidden cone.
+std::vector<std::vector<std::array<double, 2>>> cell_outlines(const std::vector<Cone>& cones, const ConeModel& model,
+                                                             int points_per_arc);
+
 // Eq. 4.8-4.9: (dx/dt, dy/dt) = -C (Ic, Is) / I3; zero for a hidden heap.
 std::pair<double, double> peak_velocity(const CellIntegrals& cell, double C);
 

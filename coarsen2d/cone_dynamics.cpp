@@ -371,7 +371,7 @@ RunResult simulate_cones(const std::vector<Cone>& initial, const ConeModel& mode
                           (interval.last_failure.empty() ? "" : ": " + interval.last_failure));
       }
       const bool last = flag == CV_ROOT_RETURN || flag == CV_TSTOP_RETURN || t >= options.t_end;
-      if (!accept(!index_reduced || options.audit_steps || observer || last)) {
+      if (!accept(!index_reduced || options.audit_steps || (observer && options.observer_evaluates) || last)) {
         squeezed = true;
         break;
       }

@@ -45,6 +45,7 @@ struct RunOptions {
   HeightMethod heights = HeightMethod::index_reduced;
   double height_tolerance_ratio = 1.0;  // heights' tolerance relative to rtol (index-reduced: they only predict)
   bool audit_steps = false;              // evaluate the constraint at every step (newton: always)
+  bool observer_evaluates = true;        // the observer's heaps carry heights and areas on the constraint
   double rtol = 1e-8;                                    // CVODE relative tolerance (absolute: rtol 1e-3 L)
   double t_end = std::numeric_limits<double>::infinity();  // stop here if heaps remain
   double merge_distance = 1e-4;                          // apex distance of a merge, relative to L
@@ -77,7 +78,10 @@ struct RunResult {
   double wall_time_s = 0.0;
 };
 
-// Called at every accepted step with the time and the current heaps (for trajectories).
+// Called at every accepted step with the time and the current heaps (for trajectories). Unless
+// RunOptions::observer_evaluates, the index-reduced heights are the integrator's (off the
+// constraint by its local error) and the areas those of the last evaluation, saving two cell
+// computations per step.
 using StepObserver = std::function<void(double t, const std::vector<HeapState>& heaps)>;
 
 RunResult simulate_cones(const std::vector<Cone>& initial, const ConeModel& model, const RunOptions& options,

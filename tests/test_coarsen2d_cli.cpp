@@ -3,7 +3,10 @@
 //     velocities are -C (Ic, Is) / I3;
 // (2) `run --events` writes the header time,n_before,heap,into and one row per JSON event;
 // (3) `ensemble` with 1 and 2 threads, and as shards 0/2 and 1/2 joined by `combine`, gives
-//     byte-identical tau_N.csv and merge_times.csv; summary.json has the fit keys;
+//     byte-identical tau_N.csv, merge_times.csv and snapshots (of realisation 0); summary.json has
+//     the fit keys;
+// (3b) `run --snapshots`: the heaps at N0, N0/2, N0/4, N0/8, and cell polygons that tile the box;
+// (3c) `work-precision`: both tables, errors falling with the tolerances, the reference checked;
 // (4) bad input exits 2 naming the file and line or the option: a wrong header, an apex outside the
 //     box, duplicate apexes, a non-positive or NaN height, a bad --bc, a grid with a non-square N0.
 #include "cli_sandbox.hpp"
@@ -11,6 +14,9 @@
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
+
+#include <array>
+#include <map>
 
 namespace {
 
@@ -63,18 +69,75 @@ TEST_CASE("coarsen2d CLI: ensembles do not depend on threads or shards", "[coars
   REQUIRE(box.nvs(spec + "--shard 1/2 --out " + out("s1")).status == 0);
   const Outcome combined = box.nvs("coarsen2d combine " + out("s0") + " " + out("s1") + " --out " + out("all") + " --json");
   REQUIRE(combined.status == 0);
-  for (const char* file : {"tau_N.csv", "merge_times.csv", "N_of_t.csv"}) {
+  for (const char* file : {"tau_N.csv", "merge_times.csv", "N_of_t.csv", "snapshot_heaps.csv", "snapshot_cells.csv"}) {
     INFO(file);
     const std::string reference = read_text(box.dir / "one" / file);
     CHECK(!reference.empty());
-    CHECK(read_text(box.dir / "two" / file) == reference);
+      CHECK(read_text(box.dir / "two" / file) == reference);
     CHECK(read_text(box.dir / "all" / file) == reference);
   }
+  CHECK(!fs::exists(box.dir / "s1" / "snapshot_heaps.csv"));  // realisation 0 is shard 0's
   CHECK(csv_rows(read_text(box.dir / "one" / "tau_N.csv"))[0] == std::vector<std::string>{"N", "mean_tau", "stderr", "count"});
   const json summary = json::parse(combined.out);
   for (const char* key : {"runs", "heaps", "exponent", "exponent_ci95", "fit_range", "wall_time_s"}) CHECK(summary.contains(key));
   require_input_error(box.nvs("coarsen2d combine " + out("s0") + " " + out("s0") + " --out " + out("x")), {"given twice"});
   require_input_error(box.nvs("coarsen2d combine " + out("s0") + " --out " + out("x")), {"1 of 2 shards"});
+}
+
+TEST_CASE("coarsen2d CLI: snapshots are the cells of the heaps at N0, N0/2, N0/4, N0/8", "[coarsen2d][cli]") {
+  Sandbox box;
+  REQUIRE(box.nvs("coarsen2d run --heaps 16 --seed 2 --snapshots " + quoted(box.dir / "snap")).status == 0);
+  const auto heaps = csv_rows(read_text(box.dir / "snap" / "snapshot_heaps.csv"));
+  const auto cells = csv_rows(read_text(box.dir / "snap" / "snapshot_cells.csv"));
+  REQUIRE(heaps[0] == std::vector<std::string>{"snapshot", "t", "heap", "x", "y", "h", "vx", "vy"});
+  REQUIRE(cells[0] == std::vector<std::string>{"snapshot", "t", "heap", "x", "y"});
+  std::map<int, int> count;
+  for (std::size_t r = 1; r < heaps.size(); ++r) ++count[std::stoi(heaps[r][0])];
+  CHECK(count == std::map<int, int>{{0, 16}, {1, 8}, {2, 4}, {3, 2}});
+  // Each cell's polygon (49 points per arc) encloses its share of the box: the shoelace areas of
+  // one snapshot sum to the box's area, to the polygons' chord error (2.5e-4 here, falling as n^-2).
+  std::map<std::pair<int, int>, std::vector<std::array<double, 2>>> polygons;
+  for (std::size_t r = 1; r < cells.size(); ++r) {
+    polygons[{std::stoi(cells[r][0]), std::stoi(cells[r][2])}].push_back({std::stod(cells[r][3]), std::stod(cells[r][4])});
+  }
+  std::map<int, double> total;
+  for (const auto& [key, p] : polygons) {
+    double twice = 0.0;
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      const auto& a = p[k];
+      const auto& b = p[(k + 1) % p.size()];
+      twice += a[0] * b[1] - b[0] * a[1];
+    }
+    total[key.first] += 0.5 * twice;
+  }
+  for (const auto& [snapshot, area] : total) {
+    INFO("snapshot " << snapshot);
+    CHECK(area == Approx(1.0).epsilon(1e-3));
+  }
+}
+
+TEST_CASE("coarsen2d CLI: work-precision writes both tables", "[coarsen2d][cli]") {
+  Sandbox box;
+  const Outcome wp = box.nvs("coarsen2d work-precision --cell-heaps 16 --heaps 9 --out " + quoted(box.dir / "wp") + " --json");
+  REQUIRE(wp.status == 0);
+  const auto cells = csv_rows(read_text(box.dir / "wp" / "cells_work_precision.csv"));
+  const auto merges = csv_rows(read_text(box.dir / "wp" / "merge_work_precision.csv"));
+  REQUIRE(cells[0] == std::vector<std::string>{"quadrature_points", "quadrature_tolerance", "max_relative_error", "seconds_per_call"});
+  REQUIRE(merges[0] == std::vector<std::string>{"heights", "quadrature_points", "rtol", "max_relative_error", "wall_time_s",
+                                                "steps", "rhs_evaluations", "matching_merges"});
+  CHECK(cells.size() == 25);
+  CHECK(merges.size() == 19);
+  // The tightest quadrature tolerance and integrator tolerance are the most accurate of their rows.
+  double loosest = 0.0, tightest = 1.0;
+  for (std::size_t r = 1; r < cells.size(); ++r) {
+    if (cells[r][0] != "16") continue;
+    if (std::stod(cells[r][1]) == 1e-6) loosest = std::stod(cells[r][2]);
+    if (std::stod(cells[r][1]) == 1e-15) tightest = std::stod(cells[r][2]);
+  }
+  CHECK(tightest < 1e-12);
+  CHECK(tightest < 1e-3 * loosest);
+  const json summary = json::parse(wp.out);
+  CHECK(summary["reference_newton_difference"].get<double>() < 1e-8);
 }
 
 TEST_CASE("coarsen2d CLI: bad input exits 2 and names the value", "[coarsen2d][cli][input]") {

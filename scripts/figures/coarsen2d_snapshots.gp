@@ -26,6 +26,7 @@
 
 if (!exists("dir")) dir = "."
 if (!exists("box")) box = 1.0
+box = box + 0.0  # nvs passes it as a string
 
 set encoding utf8
 
