@@ -92,7 +92,7 @@ void add_run(CLI::App& group) {
     RunOptions run;
     std::string init, layout = "grid", events_out, trajectory_out, snapshots_out, heights = "index-reduced";
     int heaps = 0;
-    long long seed = -1;
+    long long seed = -1, realisation = 0;
     double every = 0.0;
     bool json = false;
   };
@@ -100,7 +100,8 @@ void add_run(CLI::App& group) {
   auto* verb = group.add_subcommand("run", "integrate one realisation and report its merge events");
   auto* init = verb->add_option("--init", o->init, "CSV with header x,y,h, one row per heap (the row is its id)");
   auto* heaps = verb->add_option("--heaps", o->heaps, "number of heaps N0 of a drawn initial state");
-  auto* seed = verb->add_option("--seed", o->seed, "seed of the drawn initial state (realisation 0 of that seed)");
+  auto* seed = verb->add_option("--seed", o->seed, "seed of the drawn initial state");
+  verb->add_option("--realisation", o->realisation, "which realisation of that seed (as numbered by ensemble)")->capture_default_str();
   verb->add_option("--layout", o->layout, "grid (the thesis's perturbed grid; N0 a square) or random")->capture_default_str();
   init->excludes(heaps);
   heaps->needs(seed);
@@ -128,7 +129,9 @@ void add_run(CLI::App& group) {
       cones = read_cones(o->init, model);
     } else if (o->heaps != 0) {
       if (o->seed < 0) throw InputError("--seed = " + std::to_string(o->seed) + ": must be non-negative");
-      cones = initial_cones(o->heaps, parse_layout(o->layout, "--layout"), static_cast<std::uint64_t>(o->seed), 0, model);
+      if (o->realisation < 0) throw InputError("--realisation = " + std::to_string(o->realisation) + ": must be non-negative");
+      cones = initial_cones(o->heaps, parse_layout(o->layout, "--layout"), static_cast<std::uint64_t>(o->seed),
+                            static_cast<std::uint64_t>(o->realisation), model);
     } else {
       throw InputError("give an initial state: --init FILE, or --heaps N --seed S");
     }

@@ -55,7 +55,7 @@ class Interval {
       double nearest = model_.L;
       if (i < cells_.size()) {
         for (int j : cells_[i].neighbours) {
-          nearest = std::min(nearest, std::hypot(y[2 * i] - y[2 * j], y[2 * i + 1] - y[2 * j + 1]));
+          nearest = std::min(nearest, std::hypot(separation(y[2 * i], y[2 * j], model_), separation(y[2 * i + 1], y[2 * j + 1], model_)));
         }
       }
       g[i] = nearest - options_.merge_distance * model_.L;
@@ -90,8 +90,8 @@ class Interval {
   void set_apexes(const double* y) {
     cones_.resize(heaps_.size());
     for (std::size_t i = 0; i < heaps_.size(); ++i) {
-      cones_[i].x = std::clamp(y[2 * i], 0.0, model_.L);
-      cones_[i].y = std::clamp(y[2 * i + 1], 0.0, model_.L);
+      cones_[i].x = into_box(y[2 * i], model_);
+      cones_[i].y = into_box(y[2 * i + 1], model_);
     }
   }
 
@@ -184,8 +184,9 @@ class Interval {
 
 // Rate at which the distance between apexes i and j falls, from their velocities at y.
 // Rates dy at the root's state y, evaluated by the caller.
-double closing_speed_of(const double* y, const std::vector<double>& dy, std::size_t i, std::size_t j) {
-  const double dx = y[2 * j] - y[2 * i], dyy = y[2 * j + 1] - y[2 * i + 1], d = std::hypot(dx, dyy);
+double closing_speed_of(const double* y, const std::vector<double>& dy, std::size_t i, std::size_t j, const ConeModel& model) {
+  const double dx = separation(y[2 * i], y[2 * j], model), dyy = separation(y[2 * i + 1], y[2 * j + 1], model);
+  const double d = std::hypot(dx, dyy);
   if (!(d > 0.0)) return 0.0;
   return -((dy[2 * j] - dy[2 * i]) * dx + (dy[2 * j + 1] - dy[2 * i + 1]) * dyy) / d;
 }
@@ -237,7 +238,8 @@ void squeeze_merge(std::vector<HeapState>& heaps, const ConeModel& model, const 
     for (int neighbour : cells[i].neighbours) {
       const auto j = static_cast<std::size_t>(neighbour);
       if (heaps[j].cone.h < heaps[i].cone.h) continue;
-      const double margin = std::hypot(heaps[i].cone.x - heaps[j].cone.x, heaps[i].cone.y - heaps[j].cone.y) -
+      const double margin = std::hypot(separation(heaps[i].cone.x, heaps[j].cone.x, model),
+                                       separation(heaps[i].cone.y, heaps[j].cone.y, model)) -
                             (heaps[j].cone.h - heaps[i].cone.h) / model.tan_alpha;
       if (margin < smallest) smallest = margin, lower = i, higher = j;
     }
@@ -330,8 +332,8 @@ RunResult simulate_cones(const std::vector<Cone>& initial, const ConeModel& mode
     std::vector<double> rates(unknowns);
     auto accept = [&](bool evaluate) {
       for (std::size_t i = 0; i < n; ++i) {
-        heaps[i].cone.x = std::clamp(y.data()[2 * i], 0.0, model.L);
-        heaps[i].cone.y = std::clamp(y.data()[2 * i + 1], 0.0, model.L);
+        heaps[i].cone.x = into_box(y.data()[2 * i], model);
+        heaps[i].cone.y = into_box(y.data()[2 * i + 1], model);
         if (index_reduced) heaps[i].cone.h = interval.reference_height(i) + y.data()[2 * n + i];
       }
       if (!evaluate) return true;
@@ -411,7 +413,8 @@ RunResult simulate_cones(const std::vector<Cone>& initial, const ConeModel& mode
       double best_distance = INFINITY;
       for (std::size_t j = 0; j < heaps.size(); ++j) {
         if (j == i || heaps[j].material < 0.0) continue;
-        const double d = std::hypot(heaps[i].cone.x - heaps[j].cone.x, heaps[i].cone.y - heaps[j].cone.y);
+        const double d = std::hypot(separation(heaps[i].cone.x, heaps[j].cone.x, model),
+                                    separation(heaps[i].cone.y, heaps[j].cone.y, model));
         if (d < best_distance) best_distance = d, best = j;
       }
       if (best == n || best_distance > 2.0 * options.merge_distance * model.L) continue;
@@ -419,7 +422,7 @@ RunResult simulate_cones(const std::vector<Cone>& initial, const ConeModel& mode
       // The apexes close at a finite speed (measured: their distance falls linearly), so the meeting
       // itself lies merge_distance / closing speed later; recording that removes the first-order
       // error of stopping at merge_distance.
-      const double closing_speed = closing_speed_of(y.data(), rates, i, best);
+      const double closing_speed = closing_speed_of(y.data(), rates, i, best, model);
       const double meeting = closing_speed > 0.0 ? t + best_distance / closing_speed : t;
       result.events.push_back({meeting, static_cast<int>(n - removed), heaps[lower].id, heaps[higher].id});
       ++removed;

@@ -18,6 +18,17 @@ BoxBoundary parse_box_boundary(std::string_view text, std::string_view option) {
 
 std::string to_string(BoxBoundary bc) { return bc == BoxBoundary::walls ? "walls" : "periodic"; }
 
+double into_box(double coordinate, const ConeModel& model) {
+  if (model.bc == BoxBoundary::walls) return std::clamp(coordinate, 0.0, model.L);
+  const double wrapped = coordinate - model.L * std::floor(coordinate / model.L);
+  return wrapped < model.L ? wrapped : 0.0;
+}
+
+double separation(double a, double b, const ConeModel& model) {
+  const double d = b - a;
+  return model.bc == BoxBoundary::walls ? d : d - model.L * std::round(d / model.L);
+}
+
 void validate_model(const ConeModel& model, std::string_view where) {
   const std::string w = where.empty() ? "" : std::string(where) + ": ";
   require_positive_finite(model.L, w + "--box");

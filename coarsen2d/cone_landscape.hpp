@@ -30,6 +30,13 @@ struct Cone {
   double x = 0.0, y = 0.0, h = 0.0;
 };
 
+// A coordinate of an apex in the box: clamped to [0, L] between walls (an apex reaches a wall and
+// stays on it), wrapped into [0, L) in a periodic box.
+double into_box(double coordinate, const ConeModel& model);
+
+// The separation b - a of two apexes along one axis: the nearest periodic image's in a periodic box.
+double separation(double a, double b, const ConeModel& model);
+
 // InputError naming the value (and `where`, e.g. file:line) unless L, tan(alpha) and C are positive
 // and finite, every apex lies in the box, every height is finite, and no two apexes coincide.
 void validate_model(const ConeModel& model, std::string_view where);

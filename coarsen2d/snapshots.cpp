@@ -59,9 +59,19 @@ void write_snapshots(const std::vector<Cone>& initial, const ConeModel& model, c
       heaps_csv << static_cast<long long>(k) << snapshots[k].t << static_cast<long long>(heap.id) << heap.cone.x << heap.cone.y
                 << heap.cone.h << vx << vy;
       heaps_csv.end_row();
-      for (const auto& [x, y] : outlines[i]) {
-        cells_csv << static_cast<long long>(k) << snapshots[k].t << static_cast<long long>(heap.id) << x << y;
-        cells_csv.end_row();
+    }
+    // In a periodic box a cell near the edge continues on the far side: its images are drawn too,
+    // image by image, so that no two polygons of one heap are adjacent in the table.
+    const int reach = model.bc == BoxBoundary::periodic ? 1 : 0;
+    for (int sx = -reach; sx <= reach; ++sx) {
+      for (int sy = -reach; sy <= reach; ++sy) {
+        for (std::size_t i = 0; i < cones.size(); ++i) {
+          for (const auto& [x, y] : outlines[i]) {
+            cells_csv << static_cast<long long>(k) << snapshots[k].t << static_cast<long long>(snapshots[k].heaps[i].id)
+                      << x + sx * model.L << y + sy * model.L;
+            cells_csv.end_row();
+          }
+        }
       }
     }
   }

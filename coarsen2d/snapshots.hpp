@@ -1,7 +1,8 @@
 // Top views of one realisation of the 2D model (thesis Fig. 4.12 e-h): the heaps' cells, apexes and
 // velocities at the start and when the number of heaps first falls to N0/2, N0/4 and N0/8. Writes
 // snapshot_cells.csv (snapshot,t,heap,x,y: each cell's boundary as a closed polygon, first vertex
-// not repeated), snapshot_heaps.csv (snapshot,t,heap,x,y,h,vx,vy) and coarsen2d_snapshots.png/.svg.
+// not repeated; in a periodic box with its eight images, which the figure clips to the box),
+// snapshot_heaps.csv (snapshot,t,heap,x,y,h,vx,vy) and coarsen2d_snapshots.png/.svg.
 #pragma once
 
 #include "coarsen2d/cone_dynamics.hpp"

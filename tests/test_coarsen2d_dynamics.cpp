@@ -8,6 +8,8 @@
 // (2b) the two height methods (index-reduced ODE, Newton per right-hand side) give the same merges
 //     at the same times, to the sensitivity of the coarsening to the integrator's errors;
 // (2c) N0 = 2,000: a short stretch of a random start keeps every heap's material;
+// (2d) periodic boxes: three heaps merging across the box's corner do so at the times they do in
+//     the middle of the box;
 // (3) symmetric states stay put: four equal heaps on a square lattice do not move, a single heap
 //     ends the run at once;
 // (4) the drawn initial states: perturbed grid and random layout inside the box, no cone hidden,
@@ -104,6 +106,33 @@ TEST_CASE("coarsen2d run: N0 = 2,000 keeps every heap's material", "[coarsen2d]"
     moved = std::max(moved, std::hypot(h.cone.x - start.x, h.cone.y - start.y));
   }
   CHECK(moved > 0.0);
+}
+
+TEST_CASE("coarsen2d run: a periodic box is translation invariant", "[coarsen2d]") {
+  // The same three heaps, once in the middle of the box and once shifted by half a box so that
+  // they straddle the corner: the merges through the periodic boundary (nearest-image distances,
+  // apexes wrapped into the box) happen at the same times.
+  ConeModel model;
+  model.bc = BoxBoundary::periodic;
+  const std::vector<Cone> middle{{0.42, 0.5, 0.05}, {0.58, 0.52, 0.07}, {0.5, 0.36, 0.06}};
+  std::vector<Cone> shifted = middle;
+  for (Cone& c : shifted) c.x = std::fmod(c.x + 0.5, 1.0), c.y = std::fmod(c.y + 0.5, 1.0);
+  RunOptions options;
+  options.rtol = 1e-10;
+  options.audit_steps = true;
+  const RunResult a = simulate_cones(middle, model, options), b = simulate_cones(shifted, model, options);
+  REQUIRE(a.events.size() == 2);
+  REQUIRE(b.events.size() == 2);
+  for (std::size_t k = 0; k < 2; ++k) {
+    CHECK(a.events[k].heap == b.events[k].heap);
+    CHECK(a.events[k].into == b.events[k].into);
+    CHECK(b.events[k].time == Approx(a.events[k].time).epsilon(1e-8));
+  }
+  CHECK(b.max_material_drift < 1e-9);
+  REQUIRE(b.final_heaps.size() == 1);
+  CHECK(b.final_heaps[0].cone.x >= 0.0);
+  CHECK(b.final_heaps[0].cone.x < 1.0);
+  CHECK(std::abs(separation(a.final_heaps[0].cone.x + 0.5, b.final_heaps[0].cone.x, model)) < 1e-6);
 }
 
 TEST_CASE("coarsen2d run: symmetric states stay put", "[coarsen2d]") {
