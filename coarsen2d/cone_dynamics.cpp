@@ -83,7 +83,6 @@ class Interval {
     for (std::size_t i = 0; i < cones.size(); ++i) worst = std::max(worst, std::abs(cells[i].material - materials_[i]) / materials_[i]);
     return worst;
   }
-  std::size_t size() const { return heaps_.size(); }
   std::string last_failure;  // why the last right-hand side could not be evaluated
 
  private:
