@@ -7,8 +7,8 @@
 #include "coarsen2d/cone_dynamics.hpp"
 #include "coarsen2d/initial_cones.hpp"
 #include "coarsen2d/volume_constraint.hpp"
+#include "timing.hpp"
 
-#include <chrono>
 #include <cstdio>
 #include <functional>
 
@@ -16,19 +16,9 @@ namespace {
 
 constexpr double min_seconds = 1.0;
 
-double seconds_per_call(const std::function<void()>& work) {
-  const auto start = std::chrono::steady_clock::now();
-  long calls = 0;
-  double elapsed = 0.0;
-  do {
-    work();
-    ++calls;
-    elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  } while (elapsed < min_seconds);
-  return elapsed / static_cast<double>(calls);
-}
+double seconds_per_call(const std::function<void()>& work) { return nvs::bench::seconds_per_call(work, min_seconds); }
 
-volatile double sink = 0.0;
+using nvs::bench::sink;
 
 }  // namespace
 

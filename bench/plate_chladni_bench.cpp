@@ -6,8 +6,8 @@
 #include "chladni_theory/averaged_acceleration.hpp"
 #include "chladni_theory/trajectory_prediction.hpp"
 #include "plate_mechanics/deflection.hpp"
+#include "timing.hpp"
 
-#include <chrono>
 #include <cstdio>
 #include <functional>
 #include <string>
@@ -16,20 +16,9 @@ namespace {
 
 constexpr double min_seconds = 0.5;
 
-// Seconds per call of `work`, repeated until min_seconds have passed.
-double seconds_per_call(const std::function<void()>& work) {
-  const auto start = std::chrono::steady_clock::now();
-  long calls = 0;
-  double elapsed = 0.0;
-  do {
-    work();
-    ++calls;
-    elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  } while (elapsed < min_seconds);
-  return elapsed / static_cast<double>(calls);
-}
+double seconds_per_call(const std::function<void()>& work) { return nvs::bench::seconds_per_call(work, min_seconds); }
 
-volatile double sink = 0.0;  // keeps the optimiser from removing the timed work
+using nvs::bench::sink;
 
 }  // namespace
 
