@@ -81,7 +81,7 @@ TEST_CASE("coarsen2d run: the two height methods give the same merges", "[coarse
     INFO("merge " << k);
     CHECK(a.events[k].heap == b.events[k].heap);
     CHECK(a.events[k].into == b.events[k].into);
-    CHECK(std::abs(a.events[k].time - b.events[k].time) < 1e-7 * b.events[k].time);  // measured 1.3e-8
+    CHECK(std::abs(a.events[k].time - b.events[k].time) < 1e-7 * b.events[k].time);  // measured 1.2e-8
   }
 }
 
