@@ -33,6 +33,8 @@ add_subdirectory(plate_mechanics)
 add_subdirectory(coarsen1d)
 add_subdirectory(coarsen2d)
 add_subdirectory(chladni_theory)
+add_subdirectory(dem_reference)
+add_subdirectory(validation)
 add_subdirectory(cli)
 
 # A dependency's package configuration may turn CTest's BUILD_TESTING off; the tests have their own switch.

@@ -30,4 +30,8 @@ void add_chladni_commands(CLI::App& app);
 // Verb `nvs chladni work-precision` (cli/chladni_work_precision.cpp).
 void add_chladni_work_precision_command(CLI::App& chladni);
 
+// `nvs dem ...` (cli/dem_commands.cpp) and `nvs validate ...` (cli/validate_commands.cpp).
+void add_dem_commands(CLI::App& app);
+void add_validate_commands(CLI::App& app);
+
 }  // namespace nvs::cli

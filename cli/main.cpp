@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
   nvs::cli::add_coarsen2d_commands(app);
   nvs::cli::add_plate_commands(app);
   nvs::cli::add_chladni_commands(app);
+  nvs::cli::add_dem_commands(app);
+  nvs::cli::add_validate_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

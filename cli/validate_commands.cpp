@@ -1,0 +1,151 @@
+// `nvs validate ...`: theory against simulation (SPEC.md section 2, validation/). Each case runs the
+// DEM engine on a small scene and compares with an independent value: the restitution coefficients
+// it was given, (5/7) g sin(theta) for rolling, energy conservation, and chladni_theory's prediction
+// of where beads on a resonating plate go (thesis Fig. 6.5).
+#include "cli/cli_support.hpp"
+#include "cli/commands.hpp"
+#include "common/atomic_file.hpp"
+#include "common/csv_table.hpp"
+#include "common/figures.hpp"
+#include "validation/dem_validation.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+namespace nvs::cli {
+
+namespace {
+
+double rel(double measured, double reference) { return std::abs(measured - reference) / std::abs(reference); }
+
+void require_steps_per_contact(double s) {
+  require_positive(s, "--steps-per-contact");
+}
+
+}  // namespace
+
+void add_validate_commands(CLI::App& app) {
+  auto* validate = app.add_subcommand("validate", "theory against simulation: the DEM engine on test scenes");
+  validate->require_subcommand(1);
+
+  {
+    struct Args { double e = 0.9, e_t = 0.33, spc = 50.0; bool json = false; };
+    auto a = std::make_shared<Args>();
+    auto* v = validate->add_subcommand("restitution", "head-on impacts (particle-particle, particle-wall) against e_n; sticking oblique impact against e_t");
+    v->add_option("--e", a->e, "normal restitution coefficient e_n in (0, 1]");
+    v->add_option("--e-t", a->e_t, "tangential restitution coefficient e_t in (0, 1]");
+    v->add_option("--steps-per-contact", a->spc, "time steps per contact duration");
+    v->add_flag("--json", a->json, "print one JSON object on stdout");
+    v->callback([a] {
+      require_steps_per_contact(a->spc);
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto r = validation::validate_restitution(a->e, a->e_t, a->spc);
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double rel_pp = rel(r.e_particle_particle, r.e_input), rel_pw = rel(r.e_particle_wall, r.e_input);
+      nlohmann::json j{{"e_input", r.e_input}, {"e_measured", r.e_particle_particle}, {"rel_error", rel_pp},
+                       {"e_measured_wall", r.e_particle_wall}, {"rel_error_wall", rel_pw},
+                       {"e_t_input", r.e_t_input}, {"e_t_measured", r.e_t_measured},
+                       {"rel_error_e_t", rel(r.e_t_measured, r.e_t_input)}, {"steps_per_contact", r.steps_per_contact},
+                       {"max_overlap_fraction", r.max_overlap_fraction}, {"wall_time_s", wall}};
+      std::ostringstream text;
+      text << "restitution e_n = " << r.e_input << ": particle-particle " << r.e_particle_particle << " (rel. error "
+           << rel_pp << "), particle-wall " << r.e_particle_wall << " (" << rel_pw << "); e_t = " << r.e_t_input
+           << ": sticking impact " << r.e_t_measured << "\n";
+      report(a->json, j, text.str());
+    });
+  }
+  {
+    struct Args { double angle = 20.0, spc = 50.0; bool json = false; };
+    auto a = std::make_shared<Args>();
+    auto* v = validate->add_subcommand("rolling", "a sphere rolling down an incline against (5/7) g sin(theta)");
+    v->add_option("--angle", a->angle, "incline angle (degrees), in (0, 45]");
+    v->add_option("--steps-per-contact", a->spc, "time steps per contact duration");
+    v->add_flag("--json", a->json, "print one JSON object on stdout");
+    v->callback([a] {
+      require_steps_per_contact(a->spc);
+      if (!(a->angle > 0.0 && a->angle <= 45.0)) throw InputError("--angle = " + format_double(a->angle) + ": must lie in (0, 45] degrees");
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto r = validation::validate_rolling(a->angle, a->spc);
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      nlohmann::json j{{"angle_deg", r.angle_deg}, {"a_measured", r.a_measured}, {"a_theory", r.a_theory},
+                       {"rel_error", rel(r.a_measured, r.a_theory)}, {"slip_velocity", r.slip_velocity}, {"wall_time_s", wall}};
+      std::ostringstream text;
+      text << "rolling on " << r.angle_deg << " degrees: a = " << r.a_measured << " m/s^2 against (5/7) g sin(theta) = "
+           << r.a_theory << " (rel. error " << rel(r.a_measured, r.a_theory) << ")\n";
+      report(a->json, j, text.str());
+    });
+  }
+  {
+    struct Args { long long steps = 100000; std::size_t particles = 1000; double spc = 50.0; unsigned threads = 1; bool json = false; };
+    auto a = std::make_shared<Args>();
+    auto* v = validate->add_subcommand("energy", "energy drift of a dense elastic, frictionless box");
+    v->add_option("--steps", a->steps, "time steps");
+    v->add_option("--particles", a->particles, "particles");
+    v->add_option("--steps-per-contact", a->spc, "time steps per contact duration");
+    v->add_option("--threads", a->threads, "threads");
+    v->add_flag("--json", a->json, "print one JSON object on stdout");
+    v->callback([a] {
+      require_steps_per_contact(a->spc);
+      if (a->steps < 1) throw InputError("--steps = " + std::to_string(a->steps) + ": must be at least 1");
+      if (a->particles < 2) throw InputError("--particles = " + std::to_string(a->particles) + ": must be at least 2");
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto r = validation::validate_energy(a->steps, a->particles, a->spc, std::max(1u, a->threads));
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      nlohmann::json j{{"relative_drift", r.relative_drift}, {"steps", r.steps}, {"particles", r.particles},
+                       {"final_relative_change", r.final_relative_change},
+                       {"drift_relative_to_kinetic", r.drift_of_kinetic}, {"time_step", r.time_step}, {"contacts_at_end", r.contacts_at_end}, {"contacts_settled", r.contacts_settled},
+                       {"steps_per_contact", a->spc}, {"wall_time_s", wall}};
+      std::ostringstream text;
+      text << "energy: " << r.particles << " particles, " << r.steps << " steps: largest relative change of the total energy "
+           << r.relative_drift << "\n";
+      report(a->json, j, text.str());
+    });
+  }
+  {
+    struct Args { int grid = 15; double t = 5.0, spc = 50.0, impact = 1.0; unsigned threads = 1; std::string out; bool json = false; };
+    auto a = std::make_shared<Args>();
+    auto* v = validate->add_subcommand("chladni-gravity", "beads on the resonating plate (Gamma = 0.91) against the averaged theory (Fig. 6.5)");
+    v->add_option("--particles", a->grid, "particles per side of the grid on the upper-right quarter (15: 225 beads, 30: 900)");
+    v->add_option("--t", a->t, "simulated time (s)");
+    v->add_option("--steps-per-contact", a->spc, "time steps per contact duration");
+    v->add_option("--impact-speed", a->impact, "impact speed (m/s) at which the largest overlap is 5 % (sets k_n)");
+    v->add_option("--threads", a->threads, "threads");
+    v->add_option("--out", a->out, "folder for positions.csv (DEM and theory) and the overlay figure");
+    v->add_flag("--json", a->json, "print one JSON object on stdout");
+    v->callback([a] {
+      require_steps_per_contact(a->spc);
+      require_positive(a->t, "--t");
+      require_positive(a->impact, "--impact-speed");
+      if (a->grid < 1) throw InputError("--particles = " + std::to_string(a->grid) + ": must be at least 1");
+      const auto t0 = std::chrono::steady_clock::now();
+      validation::ChladniGravityOptions o{a->grid, a->t, a->spc, a->impact, std::max(1u, a->threads)};
+      const auto r = validation::validate_chladni_gravity(o);
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (!a->out.empty()) {
+        ensure_directory(a->out, "--out");
+        CsvText csv({"x0", "y0", "x_dem", "y_dem", "x_theory", "y_theory"});
+        for (const auto& p : r.points) {
+          csv << p.x0 << p.y0 << p.x_dem << p.y_dem << p.x_theory << p.y_theory;
+          csv.end_row();
+        }
+        write_file_atomically(std::filesystem::path(a->out) / "positions.csv", csv.text());
+        render_figures("chladni_gravity.gp", a->out);
+      }
+      nlohmann::json j{{"rms_error_m", r.rms_error_m}, {"max_error_m", r.max_error_m},
+                       {"mean_displacement_m", r.mean_displacement_m},
+                       {"rms_error_fraction", r.rms_error_m / r.mean_displacement_m}, {"wall_time_s", wall},
+                       {"particles", r.points.size()}, {"grid", a->grid}, {"t", a->t}, {"k_n", r.k_n},
+                       {"time_step", r.time_step}, {"steps", r.steps}, {"dem_time_s", r.dem_time_s},
+                       {"theory_time_s", r.theory_time_s}, {"max_overlap_fraction", r.max_overlap_fraction}};
+      std::ostringstream text;
+      text << "chladni-gravity: " << r.points.size() << " beads after " << a->t << " s: RMS distance DEM-theory "
+           << r.rms_error_m << " m (" << 100.0 * r.rms_error_m / r.mean_displacement_m << " % of the mean displacement "
+           << r.mean_displacement_m << " m), largest " << r.max_error_m << " m\n";
+      report(a->json, j, text.str());
+    });
+  }
+}
+
+}  // namespace nvs::cli

@@ -1,0 +1,134 @@
+#include "dem_reference/checkpoint.hpp"
+
+#include "common/atomic_file.hpp"
+#include "common/error.hpp"
+#include "common/number_format.hpp"
+
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+namespace nvs::dem {
+
+namespace {
+
+constexpr char magic[8] = {'N', 'V', 'S', 'D', 'E', 'M', 'C', 'K'};
+constexpr std::uint32_t format_version = 1;
+
+class Writer {
+ public:
+  template <class T>
+  void value(const T& v) {
+    bytes_.append(reinterpret_cast<const char*>(&v), sizeof(T));
+  }
+  template <class T>
+  void array(const std::vector<T>& v) {
+    value(static_cast<std::uint64_t>(v.size()));
+    bytes_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+  }
+  std::string bytes_;
+};
+
+class Reader {
+ public:
+  Reader(std::string bytes, std::string file) : bytes_(std::move(bytes)), file_(std::move(file)) {}
+  template <class T>
+  T value() {
+    T v;
+    take(&v, sizeof(T));
+    return v;
+  }
+  template <class T>
+  std::vector<T> array() {
+    const auto n = value<std::uint64_t>();
+    if (n > (bytes_.size() - at_) / sizeof(T)) fail("truncated");
+    std::vector<T> v(n);
+    take(v.data(), n * sizeof(T));
+    return v;
+  }
+  [[noreturn]] void fail(const std::string& why) const { throw InputError("checkpoint " + file_ + ": " + why); }
+  bool at_end() const { return at_ == bytes_.size(); }
+
+ private:
+  void take(void* out, std::size_t n) {
+    if (bytes_.size() - at_ < n) fail("truncated");
+    std::memcpy(out, bytes_.data() + at_, n);
+    at_ += n;
+  }
+  std::string bytes_;
+  std::string file_;
+  std::size_t at_ = 0;
+};
+
+template <class Io, class P>
+void each_particle_array(P& p, Io&& io) {
+  for (auto* a : {&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.wx, &p.wy, &p.wz, &p.fx, &p.fy, &p.fz, &p.tx, &p.ty, &p.tz,
+                  &p.radius, &p.mass, &p.inv_mass, &p.inv_inertia}) {
+    io(*a);
+  }
+}
+
+}  // namespace
+
+void write_checkpoint(const std::filesystem::path& path, const Simulation& sim) {
+  const EngineState& s = sim.state();
+  Writer w;
+  w.bytes_.append(magic, sizeof magic);
+  w.value(format_version);
+  w.value(static_cast<std::uint64_t>(s.particles.size()));
+  w.value(static_cast<std::uint64_t>(sim.surface_count()));
+  w.value(sim.settings().time_step);
+  each_particle_array(s.particles, [&](const std::vector<double>& a) { w.array(a); });
+  w.array(s.particles.id);
+  const NeighbourList& nl = s.neighbours;
+  w.array(nl.row_start);
+  w.array(nl.partner);
+  w.array(nl.stretch);
+  w.array(nl.column_start);
+  w.array(nl.column_pair);
+  w.array(s.wall_stretch);
+  w.array(s.reference_x);
+  w.array(s.reference_y);
+  w.array(s.reference_z);
+  for (const double v : {s.time, s.dissipated, s.boundary_work, s.stored, s.max_overlap_fraction, s.last_max_overlap_fraction}) w.value(v);
+  for (const long long v : {s.steps, s.neighbour_builds, s.contacts}) w.value(v);
+  w.value(static_cast<std::uint8_t>(s.forces_ready));
+  write_file_atomically(path, w.bytes_);
+}
+
+void restore_checkpoint(const std::filesystem::path& path, Simulation& sim) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("checkpoint " + path.string() + ": cannot be opened");
+  Reader r(std::string(std::istreambuf_iterator<char>(in), {}), path.string());
+  char head[sizeof magic];
+  for (char& c : head) c = r.value<char>();
+  if (std::memcmp(head, magic, sizeof magic) != 0) r.fail("not an nvs DEM checkpoint");
+  if (const auto v = r.value<std::uint32_t>(); v != format_version) r.fail("format version " + std::to_string(v) + ", expected " + std::to_string(format_version));
+  const auto n = r.value<std::uint64_t>(), surfaces = r.value<std::uint64_t>();
+  const auto dt = r.value<double>();
+  if (n != sim.particles().size() || surfaces != sim.surface_count() || dt != sim.settings().time_step) {
+    r.fail("written for " + std::to_string(n) + " particles, " + std::to_string(surfaces) + " surfaces and time step " +
+           format_double(dt) + "; the scene has " + std::to_string(sim.particles().size()) + ", " +
+           std::to_string(sim.surface_count()) + " and " + format_double(sim.settings().time_step));
+  }
+  EngineState s;
+  each_particle_array(s.particles, [&](std::vector<double>& a) { a = r.array<double>(); });
+  s.particles.id = r.array<std::int64_t>();
+  s.neighbours.row_start = r.array<std::uint32_t>();
+  s.neighbours.partner = r.array<std::uint32_t>();
+  s.neighbours.stretch = r.array<Vec3>();
+  s.neighbours.column_start = r.array<std::uint32_t>();
+  s.neighbours.column_pair = r.array<std::uint32_t>();
+  s.wall_stretch = r.array<Vec3>();
+  s.reference_x = r.array<double>();
+  s.reference_y = r.array<double>();
+  s.reference_z = r.array<double>();
+  for (double* v : {&s.time, &s.dissipated, &s.boundary_work, &s.stored, &s.max_overlap_fraction, &s.last_max_overlap_fraction}) *v = r.value<double>();
+  for (long long* v : {&s.steps, &s.neighbour_builds, &s.contacts}) *v = r.value<long long>();
+  s.forces_ready = r.value<std::uint8_t>() != 0;
+  if (!r.at_end()) r.fail("trailing bytes");
+  sim.restore(std::move(s));
+}
+
+}  // namespace nvs::dem

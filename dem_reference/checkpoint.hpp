@@ -1,0 +1,20 @@
+// Checkpoints: the engine's whole state (particles in their current memory order, forces, the
+// neighbour list with every tangential spring, the wall springs, the list's reference positions,
+// time, step count and energy accumulators) in a binary file, so that a restart continues bit for
+// bit. The file starts with a magic string and a format version and records the particle and
+// surface counts and the time step, which must match the scene it is restarted with.
+#pragma once
+
+#include "dem_reference/simulation.hpp"
+
+#include <filesystem>
+
+namespace nvs::dem {
+
+void write_checkpoint(const std::filesystem::path& path, const Simulation& simulation);
+
+// Reads a checkpoint and restores it into `simulation` (built from the same scene). InputError
+// naming the file when it is not a checkpoint, is truncated, or belongs to another scene.
+void restore_checkpoint(const std::filesystem::path& path, Simulation& simulation);
+
+}  // namespace nvs::dem

@@ -1,0 +1,48 @@
+// Verlet neighbour list of particle pairs, built by a cell grid (cells at least as wide as the
+// largest pair cut-off 2 R_max + skin), with the tangential spring of every pair kept across
+// rebuilds (thesis eq. 2.6 needs the contact's history).
+//   - Pairs are (i, j) with i < j whose surfaces are closer than `skin`; rows by i, each row ascending
+//     in j. The transposed index lists, for each particle, the pairs in which it is the j.
+//   - `spatial_order` sorts particles by cell (x fastest), so that neighbours are near in memory.
+//   - The list stays valid while no particle has moved more than skin / 2 since the build.
+// Everything is deterministic: the same positions give the same list whatever the thread count.
+#pragma once
+
+#include "dem_reference/particles.hpp"
+#include "dem_reference/vec3.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace nvs::dem {
+
+struct PairHistory {
+  std::uint32_t i = 0, j = 0;
+  Vec3 stretch;
+};
+
+class NeighbourList {
+ public:
+  std::vector<std::uint32_t> row_start;     // size N + 1
+  std::vector<std::uint32_t> partner;       // j of each pair
+  std::vector<Vec3> stretch;                // tangential spring of each pair, from i's side
+  std::vector<std::uint32_t> column_start;  // size N + 1
+  std::vector<std::uint32_t> column_pair;   // pairs in which the particle is the j
+
+  std::size_t pair_count() const { return partner.size(); }
+
+  // Permutation (new index k holds old particle order[k]) that sorts particles by grid cell.
+  static std::vector<std::uint32_t> spatial_order(const Particles& p, double cell_width);
+
+  // Builds the pairs for the current positions; springs of pairs in `history` (indices in the
+  // current numbering, i < j) are carried over, all others start at zero.
+  void build(const Particles& p, double skin, std::vector<PairHistory> history);
+
+  // The pairs with a non-zero spring, for carrying across a reordering or into a checkpoint.
+  std::vector<PairHistory> active_history() const;
+};
+
+// The largest pair cut-off, 2 R_max + skin: the smallest admissible cell width.
+double pair_cutoff(const Particles& p, double skin);
+
+}  // namespace nvs::dem

@@ -1,0 +1,149 @@
+#include "dem_reference/scene.hpp"
+
+#include "common/error.hpp"
+#include "common/number_format.hpp"
+#include "common/random_streams.hpp"
+#include "plate_mechanics/materials.hpp"
+#include "plate_mechanics/plate.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace nvs::dem {
+
+namespace {
+
+// Self-weight bending keeps the Navier terms above this fraction of the first (slopes to ~1e-6).
+constexpr double bending_relative_cutoff = 1e-6;
+
+std::string where(const Scene& s) { return s.source.empty() ? std::string("scene") : s.source.string(); }
+
+std::string vec_text(const Vec3& v) {
+  return "(" + format_double(v.x) + ", " + format_double(v.y) + ", " + format_double(v.z) + ")";
+}
+
+// Inside, or touching a face with an overlap below `r` times the admissible overlap fraction (a
+// bead resting on the floor overlaps it by m g / k_n).
+bool inside_box(const BoxSpec& box, const Vec3& p, double r) {
+  return p.x - r >= box.lower.x && p.x + r <= box.upper.x && p.y - r >= box.lower.y && p.y + r <= box.upper.y &&
+         p.z - r >= box.lower.z && (box.open_top || p.z + r <= box.upper.z);
+}
+
+double sphere_mass(double density, double d) { return density * std::numbers::pi / 6.0 * d * d * d; }
+
+}  // namespace
+
+Particles place_particles(const Scene& s) {
+  Particles p;
+  for (std::size_t k = 0; k < s.particles.size(); ++k) {
+    const ParticleSpec& spec = s.particles[k];
+    if (s.box && !inside_box(*s.box, spec.position, 0.5 * spec.diameter * (1.0 - 2.0 * s.overlap_limit))) {
+      throw InputError(where(s) + ": particle " + std::to_string(k) + " at " + vec_text(spec.position) +
+                       " with diameter " + format_double(spec.diameter) + " lies outside the box " +
+                       vec_text(s.box->lower) + ".." + vec_text(s.box->upper));
+    }
+    p.add(spec.position, spec.velocity, spec.angular_velocity, 0.5 * spec.diameter, s.material.density);
+  }
+  if (s.fill) {
+    const FillSpec& f = *s.fill;
+    auto stream = realisation_stream(f.seed, 0);
+    const auto diameters = polydisperse_diameters(f.count, f.diameter, f.diameter_sd, f.clip_sigma, stream);
+    const double d_max = *std::max_element(diameters.begin(), diameters.end());
+    const double a = std::max(f.spacing, d_max);
+    const auto sites = [&](double lo, double hi) { return static_cast<std::size_t>(std::floor((hi - lo) / a)); };
+    const std::size_t nx = sites(f.lower.x, f.upper.x), ny = sites(f.lower.y, f.upper.y), nz = sites(f.lower.z, f.upper.z);
+    if (nx * ny * nz < f.count) {
+      throw InputError(where(s) + ": [fill] region " + vec_text(f.lower) + ".." + vec_text(f.upper) + " holds " +
+                       std::to_string(nx * ny * nz) + " lattice sites of spacing " + format_double(a) + ", not count = " +
+                       std::to_string(f.count));
+    }
+    for (std::size_t k = 0; k < f.count; ++k) {
+      const std::size_t ix = k % nx, iy = (k / nx) % ny, iz = k / (nx * ny);
+      const double free = 0.5 * (a - diameters[k]) * f.jitter;
+      auto jitter = [&] { return free * (2.0 * uniform_open01(stream) - 1.0); };
+      const double jx = jitter(), jy = jitter(), jz = jitter();
+      const Vec3 pos{f.lower.x + (static_cast<double>(ix) + 0.5) * a + jx, f.lower.y + (static_cast<double>(iy) + 0.5) * a + jy,
+                     f.lower.z + (static_cast<double>(iz) + 0.5) * a + jz};
+      const double vx = f.velocity_sd * standard_normal(stream), vy = f.velocity_sd * standard_normal(stream),
+                   vz = f.velocity_sd * standard_normal(stream);
+      if (s.box && !inside_box(*s.box, pos, 0.5 * diameters[k])) {
+        throw InputError(where(s) + ": [fill] places particle " + std::to_string(k) + " at " + vec_text(pos) +
+                         " outside the box " + vec_text(s.box->lower) + ".." + vec_text(s.box->upper));
+      }
+      p.add(pos, {vx, vy, vz}, {}, 0.5 * diameters[k], s.material.density);
+    }
+  }
+  return p;
+}
+
+DerivedParameters derive_parameters(const Scene& s, const Particles& p) {
+  DerivedParameters d;
+  double sum_d = 0.0, r_min = p.radius[0], r_max = p.radius[0];
+  for (const double r : p.radius) {
+    sum_d += 2.0 * r;
+    r_min = std::min(r_min, r);
+    r_max = std::max(r_max, r);
+  }
+  d.mean_diameter = sum_d / static_cast<double>(p.size());
+  const double m_min = sphere_mass(s.material.density, 2.0 * r_min), m_max = sphere_mass(s.material.density, 2.0 * r_max);
+  d.contact = {s.material.e_n, s.material.e_t, s.material.mu, 0.0};
+  d.contact.k_n = s.material.k_n ? *s.material.k_n
+                                 : stiffness_for_overlap(m_max, s.material.impact_speed,
+                                                         s.material.max_overlap_fraction * d.mean_diameter);
+  validate_contact_material(d.contact, where(s) + ": ");
+  // The shortest contact is between the two lightest particles (or the lightest and a wall).
+  const double m_eff = (s.particle_contacts && p.size() > 1) ? 0.5 * m_min : m_min;
+  d.contact_time = contact_time(d.contact, m_eff);
+  d.stable_time_step = stable_time_step(d.contact, m_eff);
+  d.time_step = s.time_step ? *s.time_step : d.contact_time / s.steps_per_contact;
+  if (d.time_step > d.stable_time_step) {
+    throw InputError(where(s) + ": time step " + format_double(d.time_step) + " s exceeds the stable limit " +
+                     format_double(d.stable_time_step) + " s (2 / omega of the stiffest contact, k_n = " +
+                     format_double(d.contact.k_n) + " N/m)");
+  }
+  d.skin = s.skin_fraction * d.mean_diameter;
+  return d;
+}
+
+std::unique_ptr<Simulation> build_simulation(const Scene& s, unsigned threads, DerivedParameters* derived) {
+  Particles particles = place_particles(s);
+  const DerivedParameters d = derive_parameters(s, particles);
+  if (derived) *derived = d;
+
+  std::vector<PlaneWall> walls;
+  for (const PlaneSpec& spec : s.planes) walls.push_back({spec.point, (1.0 / norm(spec.normal)) * spec.normal, spec.motion, "plane"});
+  EngineSettings settings;
+  settings.time_step = d.time_step;
+  settings.gravity = s.gravity;
+  settings.particle_contacts = s.particle_contacts;
+  settings.skin = d.skin;
+  settings.overlap_limit = s.overlap_limit;
+  settings.threads = threads;
+  if (s.box) {
+    for (auto& w : box_walls(s.box->lower, s.box->upper, s.box->open_top, s.box->motion)) walls.push_back(w);
+    if (s.box->box_frame) {
+      for (const PlaneSpec& spec : s.planes) {
+        if (norm(spec.motion.amplitude) > 0.0) {
+          throw InputError(where(s) + ": [box] frame = \"box\" needs every [[plane]] to be fixed to the box (no amplitude)");
+        }
+      }
+      settings.frame_motion = s.box->motion;
+    }
+  }
+  std::optional<FlexiblePlate> plate;
+  if (s.plate) {
+    const PlateSpec& ps = *s.plate;
+    const double g = norm(s.gravity);
+    const double omega = 2.0 * std::numbers::pi * ps.frequency;
+    plate = FlexiblePlate{ps.Lx, ps.Ly, ps.k, ps.l, ps.gamma * g / (omega * omega), omega, ps.phase, ps.z0, {}};
+    if (ps.self_weight) {
+      const auto m = plate::material_or_error(ps.material, where(s) + ": plate.material");
+      plate::Plate body{ps.Lx, ps.Ly, ps.thickness, m.E, m.nu, m.rho, 0.0, plate::PlateKind::plate};
+      plate->bending = self_weight_bending(body, g, bending_relative_cutoff);
+    }
+  }
+  return std::make_unique<Simulation>(std::move(particles), std::move(walls), std::move(plate), d.contact, settings);
+}
+
+}  // namespace nvs::dem

@@ -1,0 +1,118 @@
+// A DEM scene: a plain description of a setup (particles, walls, box, plate, material, time
+// stepping, output), read from a TOML file in data/scenes/ (scene_file.hpp) and turned into a
+// Simulation by build_simulation. Every length is in metres, every time in seconds.
+#pragma once
+
+#include "dem_reference/boundary_motion.hpp"
+#include "dem_reference/contact_parameters.hpp"
+#include "dem_reference/simulation.hpp"
+#include "dem_reference/vec3.hpp"
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace nvs::dem {
+
+// Contact parameters: e_n, e_t, mu, and either k_n or the largest overlap (a fraction of the mean
+// diameter) reached by a particle hitting a wall at impact_speed (then k_n follows from
+// stiffness_for_overlap for the heaviest particle).
+struct MaterialSpec {
+  double density = 2500.0;  // kg/m^3 (glass)
+  double e_n = 0.9, e_t = 0.33, mu = 0.2;
+  std::optional<double> k_n;
+  double max_overlap_fraction = 0.05;
+  double impact_speed = 1.0;  // m/s
+};
+
+struct ParticleSpec {
+  Vec3 position, velocity, angular_velocity;
+  double diameter = 0.0;
+};
+
+// `count` particles of Gaussian diameters (clipped at clip_sigma standard deviations) placed in the
+// region lower..upper, on a simple cubic lattice of spacing `spacing` (default: the largest
+// diameter) filled x first, then y, then z, each shifted by a random jitter of up to `jitter`
+// times the free space, with random velocities of standard deviation velocity_sd per component.
+struct FillSpec {
+  std::size_t count = 0;
+  double diameter = 0.0, diameter_sd = 0.0, clip_sigma = 2.0;
+  Vec3 lower, upper;
+  double spacing = 0.0;
+  double jitter = 0.0;
+  double velocity_sd = 0.0;
+  std::uint64_t seed = 1;
+};
+
+struct PlaneSpec {
+  Vec3 point, normal;
+  SinusoidalMotion motion;
+};
+
+struct BoxSpec {
+  Vec3 lower, upper;
+  bool open_top = false;
+  SinusoidalMotion motion;
+  bool box_frame = false;  // integrate in the box's frame (gravity minus the box's acceleration)
+};
+
+// The analytic flexible plate of thesis chapter 6, given by its mode, frequency and Gamma
+// (amplitude a = Gamma g / omega^2) and, for self-weight bending, its thickness and material.
+struct PlateSpec {
+  double Lx = 0.62, Ly = 0.62;
+  int k = 2, l = 2;
+  double frequency = 50.0, gamma = 0.91, phase = 0.0, z0 = 0.0;
+  bool self_weight = false;
+  double thickness = 1e-3;
+  std::string material = "steel";
+};
+
+struct OutputSpec {
+  double snapshot_every = 0.0;    // s; 0: first and last only
+  double energy_every = 0.0;      // s; 0: every snapshot_every (or 100 rows per run)
+  double checkpoint_every = 0.0;  // s; 0: at the end only
+};
+
+struct Scene {
+  std::filesystem::path source;
+  std::string name;
+  double t_end = 0.0;
+  std::optional<double> time_step;   // s; default: contact_time / steps_per_contact
+  double steps_per_contact = 50.0;
+  Vec3 gravity{0.0, 0.0, -9.81};
+  bool particle_contacts = true;
+  double skin_fraction = 0.1;        // Verlet skin, a fraction of the mean diameter
+  double overlap_limit = 0.05;       // largest admissible overlap / diameter (reported when exceeded)
+  MaterialSpec material;
+  std::vector<ParticleSpec> particles;
+  std::optional<FillSpec> fill;
+  std::vector<PlaneSpec> planes;
+  std::optional<BoxSpec> box;
+  std::optional<PlateSpec> plate;
+  OutputSpec output;
+};
+
+// What build_simulation derived from the scene, for reports and the LAMMPS export.
+struct DerivedParameters {
+  ContactMaterial contact;
+  double time_step = 0.0;
+  double contact_time = 0.0;     // of the lightest particle pair
+  double stable_time_step = 0.0; // of the lightest pair
+  double skin = 0.0;
+  double mean_diameter = 0.0;
+};
+
+// Places the scene's particles (explicit ones first, then the fill). InputError naming the
+// particle and the scene file if one lies outside the box or its lattice cannot hold the count.
+Particles place_particles(const Scene& scene);
+
+// Derives the contact stiffness and time step; InputError (naming the scene file) when the time
+// step exceeds the stable limit.
+DerivedParameters derive_parameters(const Scene& scene, const Particles& particles);
+
+std::unique_ptr<Simulation> build_simulation(const Scene& scene, unsigned threads, DerivedParameters* derived = nullptr);
+
+}  // namespace nvs::dem

@@ -1,0 +1,279 @@
+#include "dem_reference/scene_file.hpp"
+
+#include "common/error.hpp"
+#include "common/number_format.hpp"
+
+#include <toml++/toml.h>
+
+#include <cmath>
+#include <numbers>
+#include <set>
+#include <string>
+
+namespace nvs::dem {
+
+namespace {
+
+enum class Range { any, positive, non_negative, unit_interval };
+
+// One TOML table of the scene: hands out its values by key with type and range checks, and at
+// the end rejects every key it was not asked for.
+class TableReader {
+ public:
+  TableReader(const toml::table& table, std::string file, std::string prefix)
+      : table_(table), file_(std::move(file)), prefix_(std::move(prefix)) {}
+
+  [[noreturn]] void fail(const toml::node* node, const std::string& key, const std::string& reason) const {
+    const auto line = node ? node->source().begin.line : table_.source().begin.line;
+    throw InputError(file_ + ":" + std::to_string(line) + ": key '" + prefix_ + key + "': " + reason);
+  }
+
+  const toml::node* find(const std::string& key) {
+    seen_.insert(key);
+    return table_.get(key);
+  }
+
+  double number(const std::string& key, std::optional<double> fallback, Range range = Range::any) {
+    const toml::node* node = find(key);
+    if (!node) {
+      if (!fallback) fail(nullptr, key, "missing (a number is required)");
+      return *fallback;
+    }
+    if (!node->is_number()) fail(node, key, "expected a number");
+    const double v = *node->value<double>();
+    check(node, key, v, range);
+    return v;
+  }
+
+  std::optional<double> optional_number(const std::string& key, Range range) {
+    if (!table_.get(key)) {
+      seen_.insert(key);
+      return std::nullopt;
+    }
+    return number(key, std::nullopt, range);
+  }
+
+  long long integer(const std::string& key, std::optional<long long> fallback, long long minimum) {
+    const toml::node* node = find(key);
+    if (!node) {
+      if (!fallback) fail(nullptr, key, "missing (an integer is required)");
+      return *fallback;
+    }
+    if (!node->is_integer()) fail(node, key, "expected an integer");
+    const long long v = *node->value<long long>();
+    if (v < minimum) fail(node, key, std::to_string(v) + ": must be at least " + std::to_string(minimum));
+    return v;
+  }
+
+  bool boolean(const std::string& key, bool fallback) {
+    const toml::node* node = find(key);
+    if (!node) return fallback;
+    if (!node->is_boolean()) fail(node, key, "expected true or false");
+    return *node->value<bool>();
+  }
+
+  std::string text(const std::string& key, const std::string& fallback, const std::set<std::string>& allowed) {
+    const toml::node* node = find(key);
+    if (!node) return fallback;
+    if (!node->is_string()) fail(node, key, "expected a string");
+    std::string v = *node->value<std::string>();
+    if (!allowed.empty() && !allowed.count(v)) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      fail(node, key, "'" + v + "': must be one of " + list);
+    }
+    return v;
+  }
+
+  Vec3 vector(const std::string& key, std::optional<Vec3> fallback) {
+    const toml::node* node = find(key);
+    if (!node) {
+      if (!fallback) fail(nullptr, key, "missing (an array of three numbers is required)");
+      return *fallback;
+    }
+    const toml::array* a = node->as_array();
+    if (!a || a->size() != 3) fail(node, key, "expected an array of three numbers");
+    double c[3];
+    for (std::size_t k = 0; k < 3; ++k) {
+      const toml::node& e = *a->get(k);
+      if (!e.is_number()) fail(&e, key, "expected an array of three numbers");
+      c[k] = *e.value<double>();
+      check(&e, key, c[k], Range::any);
+    }
+    return {c[0], c[1], c[2]};
+  }
+
+  // A sub-table, or nullptr when absent.
+  const toml::table* table(const std::string& key) {
+    const toml::node* node = find(key);
+    if (!node) return nullptr;
+    if (!node->is_table()) fail(node, key, "expected a table [" + prefix_ + key + "]");
+    return node->as_table();
+  }
+
+  // An array of tables [[key]], empty when absent.
+  std::vector<const toml::table*> tables(const std::string& key) {
+    std::vector<const toml::table*> out;
+    const toml::node* node = find(key);
+    if (!node) return out;
+    const toml::array* a = node->as_array();
+    if (!a || !a->is_array_of_tables()) fail(node, key, "expected an array of tables [[" + prefix_ + key + "]]");
+    for (const auto& e : *a) out.push_back(e.as_table());
+    return out;
+  }
+
+  void reject_unknown_keys() const {
+    for (const auto& [key, node] : table_) {
+      if (!seen_.count(std::string(key.str()))) fail(&node, std::string(key.str()), "unknown key");
+    }
+  }
+
+  const std::string& file() const { return file_; }
+
+ private:
+  void check(const toml::node* node, const std::string& key, double v, Range range) const {
+    if (!std::isfinite(v)) fail(node, key, format_double(v) + ": must be finite");
+    if (range == Range::positive && v <= 0.0) fail(node, key, format_double(v) + ": must be positive");
+    if (range == Range::non_negative && v < 0.0) fail(node, key, format_double(v) + ": must be non-negative");
+    if (range == Range::unit_interval && (v <= 0.0 || v > 1.0)) fail(node, key, format_double(v) + ": must lie in (0, 1]");
+  }
+
+  const toml::table& table_;
+  std::string file_;
+  std::string prefix_;
+  std::set<std::string> seen_;
+};
+
+SinusoidalMotion read_motion(TableReader& r) {
+  SinusoidalMotion m;
+  m.amplitude = r.vector("amplitude", Vec3{});
+  m.omega = 2.0 * std::numbers::pi * r.number("frequency", 0.0, Range::non_negative);
+  m.phase = r.number("phase", 0.0);
+  return m;
+}
+
+void read_material(TableReader& r, MaterialSpec& m) {
+  m.density = r.number("density", m.density, Range::positive);
+  m.e_n = r.number("e_n", m.e_n, Range::unit_interval);
+  m.e_t = r.number("e_t", m.e_t, Range::unit_interval);
+  m.mu = r.number("mu", m.mu, Range::non_negative);
+  m.k_n = r.optional_number("k_n", Range::positive);
+  m.max_overlap_fraction = r.number("max_overlap_fraction", m.max_overlap_fraction, Range::positive);
+  m.impact_speed = r.number("impact_speed", m.impact_speed, Range::positive);
+}
+
+void read_fill(TableReader& r, FillSpec& f) {
+  f.count = static_cast<std::size_t>(r.integer("count", std::nullopt, 1));
+  f.diameter = r.number("diameter", std::nullopt, Range::positive);
+  f.diameter_sd = r.number("diameter_sd", 0.0, Range::non_negative);
+  f.clip_sigma = r.number("clip_sigma", f.clip_sigma, Range::positive);
+  f.lower = r.vector("lower", std::nullopt);
+  f.upper = r.vector("upper", std::nullopt);
+  f.spacing = r.number("spacing", 0.0, Range::non_negative);
+  f.jitter = r.number("jitter", 0.0, Range::non_negative);
+  if (f.jitter > 1.0) r.fail(nullptr, "jitter", format_double(f.jitter) + ": must be at most 1");
+  f.velocity_sd = r.number("velocity_sd", 0.0, Range::non_negative);
+  f.seed = static_cast<std::uint64_t>(r.integer("seed", 1, 0));
+  if (f.upper.x <= f.lower.x || f.upper.y <= f.lower.y || f.upper.z <= f.lower.z) {
+    r.fail(nullptr, "upper", "must exceed 'lower' in every component");
+  }
+}
+
+}  // namespace
+
+Scene load_scene(const std::filesystem::path& path) {
+  if (!std::filesystem::exists(path)) throw InputError("scene file " + path.string() + ": no such file");
+  toml::table root;
+  try {
+    root = toml::parse_file(path.string());
+  } catch (const toml::parse_error& e) {
+    throw InputError(path.string() + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
+  }
+  const std::string file = path.string();
+  Scene s;
+  s.source = path;
+  TableReader r(root, file, "");
+  s.name = r.text("name", path.stem().string(), {});
+  s.t_end = r.number("t_end", std::nullopt, Range::positive);
+  s.time_step = r.optional_number("time_step", Range::positive);
+  s.steps_per_contact = r.number("steps_per_contact", s.steps_per_contact, Range::positive);
+  s.gravity = r.vector("gravity", s.gravity);
+  s.particle_contacts = r.boolean("particle_contacts", true);
+  s.skin_fraction = r.number("skin_fraction", s.skin_fraction, Range::non_negative);
+  s.overlap_limit = r.number("overlap_limit", s.overlap_limit, Range::positive);
+
+  if (const toml::table* t = r.table("material")) {
+    TableReader m(*t, file, "material.");
+    read_material(m, s.material);
+    m.reject_unknown_keys();
+  }
+  for (const toml::table* t : r.tables("particle")) {
+    TableReader p(*t, file, "particle.");
+    ParticleSpec spec;
+    spec.position = p.vector("position", std::nullopt);
+    spec.velocity = p.vector("velocity", Vec3{});
+    spec.angular_velocity = p.vector("angular_velocity", Vec3{});
+    spec.diameter = p.number("diameter", std::nullopt, Range::positive);
+    p.reject_unknown_keys();
+    s.particles.push_back(spec);
+  }
+  if (const toml::table* t = r.table("fill")) {
+    TableReader f(*t, file, "fill.");
+    s.fill.emplace();
+    read_fill(f, *s.fill);
+    f.reject_unknown_keys();
+  }
+  for (const toml::table* t : r.tables("plane")) {
+    TableReader p(*t, file, "plane.");
+    PlaneSpec spec;
+    spec.point = p.vector("point", std::nullopt);
+    spec.normal = p.vector("normal", std::nullopt);
+    if (norm(spec.normal) == 0.0) p.fail(t->get("normal"), "normal", "must not be zero");
+    spec.motion = read_motion(p);
+    p.reject_unknown_keys();
+    s.planes.push_back(spec);
+  }
+  if (const toml::table* t = r.table("box")) {
+    TableReader b(*t, file, "box.");
+    BoxSpec box;
+    box.lower = b.vector("lower", std::nullopt);
+    box.upper = b.vector("upper", std::nullopt);
+    if (box.upper.x <= box.lower.x || box.upper.y <= box.lower.y || box.upper.z <= box.lower.z) {
+      b.fail(t->get("upper"), "upper", "must exceed 'lower' in every component");
+    }
+    box.open_top = b.boolean("open_top", false);
+    box.motion = read_motion(b);
+    box.box_frame = b.text("frame", "lab", {"lab", "box"}) == "box";
+    b.reject_unknown_keys();
+    s.box = box;
+  }
+  if (const toml::table* t = r.table("plate")) {
+    TableReader p(*t, file, "plate.");
+    PlateSpec plate;
+    plate.Lx = p.number("Lx", plate.Lx, Range::positive);
+    plate.Ly = p.number("Ly", plate.Ly, Range::positive);
+    plate.k = static_cast<int>(p.integer("k", plate.k, 1));
+    plate.l = static_cast<int>(p.integer("l", plate.l, 1));
+    plate.frequency = p.number("frequency", plate.frequency, Range::positive);
+    plate.gamma = p.number("gamma", plate.gamma, Range::non_negative);
+    plate.phase = p.number("phase", 0.0);
+    plate.z0 = p.number("z0", 0.0);
+    plate.self_weight = p.boolean("self_weight", false);
+    plate.thickness = p.number("thickness", plate.thickness, Range::positive);
+    plate.material = p.text("material", plate.material, {});
+    p.reject_unknown_keys();
+    s.plate = plate;
+  }
+  if (const toml::table* t = r.table("output")) {
+    TableReader o(*t, file, "output.");
+    s.output.snapshot_every = o.number("snapshot_every", 0.0, Range::non_negative);
+    s.output.energy_every = o.number("energy_every", 0.0, Range::non_negative);
+    s.output.checkpoint_every = o.number("checkpoint_every", 0.0, Range::non_negative);
+    o.reject_unknown_keys();
+  }
+  r.reject_unknown_keys();
+  if (s.particles.empty() && !s.fill) throw InputError(file + ": the scene has no particles ([[particle]] or [fill])");
+  return s;
+}
+
+}  // namespace nvs::dem

@@ -1,0 +1,103 @@
+#include "dem_reference/scene_run.hpp"
+
+#include "common/atomic_file.hpp"
+#include "common/csv_table.hpp"
+#include "common/error.hpp"
+#include "common/number_format.hpp"
+#include "dem_reference/checkpoint.hpp"
+#include "dem_reference/vtk_output.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+namespace nvs::dem {
+
+namespace {
+
+// Rows of energies.csv when the scene sets no interval.
+constexpr double default_energy_rows = 100.0;
+
+long long interval_steps(double every, double dt, long long fallback) {
+  if (every <= 0.0) return fallback;
+  return std::max(1LL, std::llround(every / dt));
+}
+
+void add_energy_row(CsvText& csv, const Simulation& sim) {
+  const EnergyBudget e = sim.energy();
+  csv << sim.time() << e.kinetic_translational << e.kinetic_rotational << e.potential << e.stored << e.dissipated
+      << e.boundary_work << e.balance() << sim.state().last_max_overlap_fraction << sim.state().contacts;
+  csv.end_row();
+}
+
+}  // namespace
+
+SceneRunReport run_scene(const Scene& scene, const SceneRunOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  SceneRunReport report;
+  auto sim = build_simulation(scene, options.threads, &report.parameters);
+  if (options.restart) restore_checkpoint(*options.restart, *sim);
+  const double dt = report.parameters.time_step;
+  const double t_end = options.t_end.value_or(scene.t_end);
+  const long long last_step = std::llround(t_end / dt);
+  const long long first_step = sim->state().steps;
+  if (last_step < first_step) {
+    throw InputError("--t-end = " + format_double(t_end) + " s lies before the checkpoint's time " + format_double(sim->time()) + " s");
+  }
+  const long long run_steps = last_step - first_step;
+  const long long snapshot_every = interval_steps(scene.output.snapshot_every, dt, std::max(1LL, run_steps));
+  const long long energy_every = interval_steps(scene.output.energy_every, dt,
+                                                std::max(1LL, std::llround(static_cast<double>(run_steps) / default_energy_rows)));
+  const long long checkpoint_every = interval_steps(scene.output.checkpoint_every, dt, std::max(1LL, run_steps));
+
+  ensure_directory(options.out, "--out");
+  if (options.write_snapshots) ensure_directory(options.out / "snapshots", "--out");
+  PvdCollection pvd(options.out / "particles.pvd");
+  CsvText energies({"time", "kinetic_translational", "kinetic_rotational", "potential", "stored", "dissipated",
+                    "boundary_work", "balance", "max_overlap_fraction", "contacts"});
+  auto snapshot = [&] {
+    if (!options.write_snapshots) return;
+    char name[64];
+    std::snprintf(name, sizeof name, "snapshots/particles_%09lld.vtp", sim->state().steps);
+    write_vtp_snapshot(options.out / name, sim->particles());
+    pvd.add(sim->time(), name);
+  };
+
+  report.t_start = sim->time();
+  report.energy_start = sim->energy();
+  add_energy_row(energies, *sim);
+  snapshot();
+  double stepping = 0.0;
+  long long step = first_step;
+  while (step < last_step) {
+    // Advance to the next output of any kind.
+    auto next_multiple = [&](long long every) { return (step / every + 1) * every; };
+    const long long target = std::min({last_step, next_multiple(snapshot_every), next_multiple(energy_every),
+                                       next_multiple(checkpoint_every)});
+    const auto t0 = std::chrono::steady_clock::now();
+    sim->advance(target - step);
+    stepping += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    step = target;
+    if (step % energy_every == 0 || step == last_step) add_energy_row(energies, *sim);
+    if (step % snapshot_every == 0 || step == last_step) snapshot();
+    if (step % checkpoint_every == 0 || step == last_step) write_checkpoint(options.out / "checkpoint.bin", *sim);
+    write_file_atomically(options.out / "energies.csv", energies.text());
+  }
+  write_file_atomically(options.out / "energies.csv", energies.text());
+  if (run_steps == 0) write_checkpoint(options.out / "checkpoint.bin", *sim);
+
+  report.steps = run_steps;
+  report.total_steps = sim->state().steps;
+  report.particles = sim->particles().size();
+  report.t_end = sim->time();
+  report.stepping_time_s = stepping;
+  report.particle_steps_per_s = stepping > 0.0 ? static_cast<double>(run_steps) * static_cast<double>(report.particles) / stepping : 0.0;
+  report.max_overlap_fraction = sim->state().max_overlap_fraction;
+  report.overlap_limit_exceeded = report.max_overlap_fraction > scene.overlap_limit;
+  report.neighbour_builds = sim->state().neighbour_builds;
+  report.energy_end = sim->energy();
+  report.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return report;
+}
+
+}  // namespace nvs::dem

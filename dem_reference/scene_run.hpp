@@ -1,0 +1,42 @@
+// Running a scene to its end with its outputs (the `nvs dem run` verb):
+//   DIR/energies.csv   time series: time, kinetic (translational, rotational), potential, stored,
+//                      dissipated, boundary_work, balance, max_overlap_fraction, contacts
+//   DIR/particles.pvd  with DIR/snapshots/particles_NNNNNN.vtp (ParaView)
+//   DIR/checkpoint.bin at every checkpoint interval and at the end (restart with --restart)
+// A restart continues from the checkpoint's time; the run stops at t_end (or the scene's). The
+// report's throughput counts time steps only (not output), as LAMMPS's loop time does.
+#pragma once
+
+#include "dem_reference/scene.hpp"
+
+#include <filesystem>
+#include <optional>
+
+namespace nvs::dem {
+
+struct SceneRunOptions {
+  std::filesystem::path out;
+  unsigned threads = 1;
+  std::optional<double> t_end;
+  std::optional<std::filesystem::path> restart;
+  bool write_snapshots = true;
+};
+
+struct SceneRunReport {
+  long long steps = 0;             // taken in this run
+  long long total_steps = 0;       // since the scene's start
+  std::size_t particles = 0;
+  double t_start = 0.0, t_end = 0.0;
+  double wall_time_s = 0.0;        // whole run
+  double stepping_time_s = 0.0;    // time steps only
+  double particle_steps_per_s = 0.0;
+  double max_overlap_fraction = 0.0;
+  bool overlap_limit_exceeded = false;
+  long long neighbour_builds = 0;
+  DerivedParameters parameters;
+  EnergyBudget energy_start, energy_end;
+};
+
+SceneRunReport run_scene(const Scene& scene, const SceneRunOptions& options);
+
+}  // namespace nvs::dem

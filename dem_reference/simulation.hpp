@@ -1,0 +1,117 @@
+// The soft-sphere DEM engine (thesis chapter 2, sections 2.2-2.3; SPEC.md section 8).
+// Solves Newton's and Euler's equations for every sphere (eq. 2.1-2.4) under gravity and the contact
+// forces of eq. 2.5-2.7 with other spheres, flat walls and an analytic flexible plate, by velocity
+// Verlet (kick-drift-kick) with a fixed step:
+//     v += dt/2 F/m, omega += dt/2 T/I;  x += dt v;  F, T at the new positions;  v, omega += dt/2 ...
+// The contact forces see the velocities predicted at the new time, v + dt/2 F_old/m (second order;
+// the half-step velocity would lag the dashpots by dt/2, a first-order error in the restitution).
+// Contacts between particles come from a Verlet list rebuilt when a particle has moved half the
+// skin; a scene without particle-particle contacts builds none. In the frame of a rigid vibrating
+// box gravity is replaced by g - a_box(t) and the walls stand still (exact for a rigid box).
+// The force loop runs over fixed blocks of particles: each pair's force is computed once, on the
+// block of its first particle, and gathered by its second in a fixed order, so the trajectory is
+// bit-for-bit the same on any number of threads. The gas phase (a later issue) adds a force per
+// particle in the same loop and a grid the scene owns; nothing here depends on it.
+// Outputs: the state, the energy budget (kinetic, potential, stored, dissipated, boundary work),
+// the largest overlap and the contact count.
+#pragma once
+
+#include "common/worker_team.hpp"
+#include "dem_reference/contact_law.hpp"
+#include "dem_reference/flexible_plate.hpp"
+#include "dem_reference/neighbour_list.hpp"
+#include "dem_reference/particles.hpp"
+#include "dem_reference/plane_wall.hpp"
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace nvs::dem {
+
+struct EngineSettings {
+  double time_step = 0.0;                        // s
+  Vec3 gravity{0.0, 0.0, -9.81};                 // m/s^2, in the lab frame
+  bool particle_contacts = true;                 // false: no neighbour search at all
+  double skin = 0.0;                             // m, Verlet skin
+  double overlap_limit = 0.05;                   // largest admissible overlap / smaller diameter
+  std::optional<SinusoidalMotion> frame_motion;  // set: integrate in the frame of a box moving so
+  unsigned threads = 1;
+};
+
+struct EnergyBudget {
+  double kinetic_translational = 0.0;
+  double kinetic_rotational = 0.0;
+  double potential = 0.0;           // -sum m g . x (lab gravity)
+  double stored = 0.0;              // in the contact springs
+  double dissipated = 0.0;          // by dashpots and sliding since the start
+  double boundary_work = 0.0;       // done on the particles by moving walls (and the frame's inertial force)
+  double mechanical() const { return kinetic_translational + kinetic_rotational + potential + stored; }
+  // Constant up to the integration error: what the particles have plus what they lost minus what
+  // they were given.
+  double balance() const { return mechanical() + dissipated - boundary_work; }
+};
+
+// Everything a restart needs to continue bit for bit (checkpoint.hpp writes it).
+struct EngineState {
+  Particles particles;
+  NeighbourList neighbours;
+  std::vector<Vec3> wall_stretch;  // per particle and surface (walls, then the plate)
+  std::vector<double> reference_x, reference_y, reference_z;  // positions at the last list build
+  double time = 0.0;
+  long long steps = 0;
+  long long neighbour_builds = 0;
+  double dissipated = 0.0, boundary_work = 0.0, stored = 0.0;
+  double max_overlap_fraction = 0.0;  // over the whole run
+  double last_max_overlap_fraction = 0.0;  // at the last step
+  long long contacts = 0;                  // at the last step
+  bool forces_ready = false;
+};
+
+class Simulation {
+ public:
+  Simulation(Particles particles, std::vector<PlaneWall> walls, std::optional<FlexiblePlate> plate,
+             const ContactMaterial& material, const EngineSettings& settings);
+  ~Simulation();
+
+  void advance(long long steps);
+  const EngineState& state() const { return state_; }
+  // Replaces the state by one read from a checkpoint of the same scene.
+  void restore(EngineState state);
+
+  double time() const { return state_.time; }
+  const Particles& particles() const { return state_.particles; }
+  const EngineSettings& settings() const { return settings_; }
+  const std::vector<PlaneWall>& walls() const { return walls_; }
+  const std::optional<FlexiblePlate>& plate() const { return plate_; }
+  EnergyBudget energy() const;
+  std::size_t surface_count() const { return walls_.size() + (plate_ ? 1 : 0); }
+
+ private:
+  struct BlockTally {
+    double dissipated = 0.0, boundary_work = 0.0, stored = 0.0, max_overlap = 0.0, max_displacement2 = 0.0;
+    long long contacts = 0;
+  };
+  void compute_forces(double spring_dt);
+  void forces_on_block(std::size_t block, double spring_dt);
+  void gather_and_kick_block(std::size_t block, bool gather);
+  void kick_drift_block(std::size_t block);
+  void rebuild_neighbours();
+  Vec3 effective_gravity(double t) const;
+  std::size_t block_end(std::size_t block) const;
+
+  std::vector<PlaneWall> walls_;
+  std::optional<FlexiblePlate> plate_;
+  SpringDashpotLaw law_;
+  EngineSettings settings_;
+  EngineState state_;
+  std::vector<BlockTally> tallies_;
+  std::vector<double> vx_, vy_, vz_, wx_, wy_, wz_;  // predicted velocities at the force evaluation
+  std::vector<double> pair_fx_, pair_fy_, pair_fz_, pair_cx_, pair_cy_, pair_cz_;
+  std::unique_ptr<WorkerTeam> team_;
+};
+
+// Number of particles per block of the force loop (fixed: it sets the summation order).
+inline constexpr std::size_t particles_per_block = 256;
+
+}  // namespace nvs::dem

@@ -1,0 +1,45 @@
+// Tangential law: the Cundall-Strack spring of thesis eq. 2.6 with its Coulomb cap, eq. 2.7.
+// The spring's stretch xi is the contact's history: it grows by the tangential displacement of the
+// contact point over the step (its half-step velocity times dt), is turned into the
+// current tangent plane (keeping its length, so a rolling pair does not lose stored energy), and
+// gives F_t = -k_t xi - eta_t v_t. When |F_t| > mu |F_n| the contact slides: F_t is cut to
+// mu |F_n| and xi is reset to the stretch that force implies, xi = -(F_t + eta_t v_t) / k_t.
+#pragma once
+
+#include "dem_reference/vec3.hpp"
+
+#include <cmath>
+
+namespace nvs::dem {
+
+struct CundallStrackTangential {
+  double k_t = 0.0;  // N/m
+  double mu = 0.0;
+
+  struct Result {
+    Vec3 force;
+    double dissipated_power = 0.0;
+    double stored_energy = 0.0;
+  };
+
+  // v_t: tangential contact velocity at the step (for the dashpot); stretching: at the half step.
+  Result force(Vec3& stretch, const Vec3& normal, const Vec3& v_t, const Vec3& stretching, double eta_t,
+               double normal_force, double dt) const {
+    stretch += dt * stretching;
+    const double length_before = norm(stretch);
+    stretch -= dot(stretch, normal) * normal;
+    const double length_after = norm(stretch);
+    if (length_after > 0.0) stretch *= length_before / length_after;
+    Vec3 f = -(k_t * stretch + eta_t * v_t);
+    const double limit = mu * std::abs(normal_force);
+    const double magnitude = norm(f);
+    if (magnitude > limit) {
+      f *= magnitude > 0.0 ? limit / magnitude : 0.0;
+      stretch = k_t > 0.0 ? -(1.0 / k_t) * (f + eta_t * v_t) : Vec3{};
+      return {f, -dot(f, v_t), 0.5 * k_t * norm_squared(stretch)};
+    }
+    return {f, eta_t * norm_squared(v_t), 0.5 * k_t * norm_squared(stretch)};
+  }
+};
+
+}  // namespace nvs::dem

@@ -1,0 +1,127 @@
+// `nvs dem` and `nvs validate` from the command line: the JSON contracts, restarts that continue bit
+// for bit, identical trajectories on 1 and 2 threads, the LAMMPS export, and bad scene files.
+#include "cli_sandbox.hpp"
+
+#include <nlohmann/json.hpp>
+
+using namespace nvs::test;
+
+namespace {
+
+// A small shaken box with particle-particle contacts, friction and damping: 300 beads poured
+// into a 6 x 6 mm box vibrating at 30 Hz.
+const std::string shaken_box = R"(name = "shaken test box"
+t_end = 0.004
+[material]
+e_n = 0.8
+e_t = 0.5
+mu = 0.3
+impact_speed = 0.5
+[fill]
+count = 300
+diameter = 0.5e-3
+diameter_sd = 0.05e-3
+lower = [0.0, 0.0, 0.0]
+upper = [6e-3, 6e-3, 12e-3]
+jitter = 0.5
+velocity_sd = 0.05
+seed = 3
+[box]
+lower = [0.0, 0.0, 0.0]
+upper = [6e-3, 6e-3, 12e-3]
+amplitude = [0.0, 0.0, 0.5e-3]
+frequency = 30.0
+[output]
+checkpoint_every = 0.002
+)";
+
+}  // namespace
+
+TEST_CASE("dem run: JSON contract, outputs, restart bit for bit, same result on 1 and 2 threads", "[dem][cli]") {
+  Sandbox box;
+  const auto scene = box.write("box.toml", shaken_box);
+  const auto full = box.nvs("dem run " + quoted(scene) + " --out " + quoted(box.dir / "full") + " --json");
+  INFO(full.err);
+  REQUIRE(full.status == 0);
+  const auto j = nlohmann::json::parse(full.out);
+  for (const char* key : {"steps", "particles", "wall_time_s", "particle_steps_per_s", "max_overlap_fraction"}) CHECK(j.contains(key));
+  CHECK(j["particles"] == 300);
+  CHECK(j["max_overlap_fraction"].get<double>() < 0.05);
+  CHECK(fs::exists(box.dir / "full" / "particles.pvd"));
+  CHECK(fs::exists(box.dir / "full" / "energies.csv"));
+  const auto energies = csv_rows(read_text(box.dir / "full" / "energies.csv"));
+  CHECK(energies.front().front() == "time");
+  CHECK(energies.front().size() == 10);
+
+  // Half the run, then the rest from its checkpoint: the final state equals the full run's.
+  REQUIRE(box.nvs("dem run " + quoted(scene) + " --out " + quoted(box.dir / "half") + " --t-end 0.002").status == 0);
+  const auto rest = box.nvs("dem run " + quoted(scene) + " --out " + quoted(box.dir / "rest") + " --restart " +
+                            quoted(box.dir / "half" / "checkpoint.bin"));
+  INFO(rest.err);
+  REQUIRE(rest.status == 0);
+  CHECK(read_text(box.dir / "rest" / "checkpoint.bin") == read_text(box.dir / "full" / "checkpoint.bin"));
+  // Two threads: the same bytes.
+  REQUIRE(box.nvs("dem run " + quoted(scene) + " --out " + quoted(box.dir / "two") + " --threads 2").status == 0);
+  CHECK(read_text(box.dir / "two" / "checkpoint.bin") == read_text(box.dir / "full" / "checkpoint.bin"));
+  CHECK(read_text(box.dir / "two" / "energies.csv") == read_text(box.dir / "full" / "energies.csv"));
+}
+
+TEST_CASE("dem export-lammps: a deck with the scene's contact law, walls and particles", "[dem][cli]") {
+  Sandbox box;
+  const auto scene = box.write("box.toml", shaken_box);
+  const auto r = box.nvs("dem export-lammps " + quoted(scene) + " --out " + quoted(box.dir / "box.in"));
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const std::string deck = read_text(box.dir / "box.in");
+  for (const char* word : {"pair_style gran/hooke/history", "fix wall1 all wall/gran hooke/history", "wiggle z", "read_data box.in.data",
+                           "atom_style sphere", "timestep"}) {
+    INFO(word);
+    CHECK(deck.find(word) != std::string::npos);
+  }
+  const std::string data = read_text(box.dir / "box.in.data");
+  CHECK(data.find("300 atoms") != std::string::npos);
+}
+
+TEST_CASE("validate: JSON contracts", "[dem][cli][validation]") {
+  Sandbox box;
+  const auto r = box.nvs("validate restitution --e 0.9 --json");
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"e_input", "e_measured", "rel_error"}) CHECK(j.contains(key));
+  CHECK(j["rel_error"].get<double>() < 5e-3);
+  const auto rolling = nlohmann::json::parse(box.nvs("validate rolling --json").out);
+  for (const char* key : {"a_measured", "a_theory", "rel_error"}) CHECK(rolling.contains(key));
+  const auto energy = nlohmann::json::parse(box.nvs("validate energy --steps 2000 --particles 100 --json").out);
+  for (const char* key : {"relative_drift", "steps"}) CHECK(energy.contains(key));
+  const auto chladni = box.nvs("validate chladni-gravity --particles 2 --t 0.05 --json");
+  INFO(chladni.err);
+  REQUIRE(chladni.status == 0);
+  const auto c = nlohmann::json::parse(chladni.out);
+  for (const char* key : {"rms_error_m", "max_error_m", "mean_displacement_m", "wall_time_s"}) CHECK(c.contains(key));
+}
+
+TEST_CASE("dem: bad scenes exit 2 naming the file, line and key", "[dem][cli][input]") {
+  Sandbox box;
+  auto run = [&](const std::string& name, const std::string& text) {
+    return box.nvs("dem run " + quoted(box.write(name, text)) + " --out " + quoted(box.dir / "out"));
+  };
+  const std::string particle = "[[particle]]\nposition = [0.0, 0.0, 1e-3]\ndiameter = 1e-3\n";
+  require_input_error(run("malformed.toml", "t_end = \n" + particle), {"malformed.toml:1"});
+  require_input_error(run("unknown.toml", "t_end = 1.0\ncolour = \"red\"\n" + particle), {"unknown.toml:2", "'colour'", "unknown key"});
+  require_input_error(run("type.toml", "t_end = \"long\"\n" + particle), {"type.toml:1", "'t_end'", "expected a number"});
+  require_input_error(run("missing.toml", particle), {"missing.toml", "'t_end'", "missing"});
+  require_input_error(run("size.toml", "t_end = 1.0\n[[particle]]\nposition = [0.0, 0.0, 1e-3]\ndiameter = -1e-3\n"),
+                      {"size.toml:4", "'particle.diameter'", "positive"});
+  require_input_error(run("e.toml", "t_end = 1.0\n[material]\ne_n = 1.5\n" + particle), {"e.toml:3", "'material.e_n'", "(0, 1]"});
+  require_input_error(run("e0.toml", "t_end = 1.0\n[material]\ne_t = 0.0\n" + particle), {"e0.toml:3", "'material.e_t'"});
+  require_input_error(run("mu.toml", "t_end = 1.0\n[material]\nmu = -0.1\n" + particle), {"mu.toml:3", "'material.mu'", "non-negative"});
+  require_input_error(run("outside.toml", "t_end = 1.0\n[box]\nlower = [0.0, 0.0, 0.0]\nupper = [1e-2, 1e-2, 1e-2]\n" +
+                                              std::string("[[particle]]\nposition = [2e-2, 5e-3, 5e-3]\ndiameter = 1e-3\n")),
+                      {"outside.toml", "particle 0", "outside the box"});
+  require_input_error(run("dt.toml", "t_end = 1.0\ntime_step = 1e-3\n" + particle), {"dt.toml", "time step 0.001", "stable limit"});
+  require_input_error(box.nvs("dem run " + quoted(box.dir / "nowhere.toml") + " --out " + quoted(box.dir / "out")),
+                      {"nowhere.toml", "no such file"});
+  require_input_error(run("typo_table.toml", "t_end = 1.0\n[materal]\ne_n = 0.5\n" + particle), {"typo_table.toml:2", "'materal'"});
+  require_input_error(box.nvs("validate restitution --e 0"), {"e_n = 0"});
+  require_input_error(box.nvs("validate chladni-gravity --particles 0"), {"--particles = 0"});
+}

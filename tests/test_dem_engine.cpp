@@ -1,0 +1,158 @@
+// The DEM engine against independent values: the damped-oscillator solution for the restitution
+// convention, analytic rolling, energy conservation and the energy budget, a brute-force pair
+// search, the Navier series of plate_mechanics, and the lab frame against the box frame.
+#include "dem_reference/contact_parameters.hpp"
+#include "dem_reference/flexible_plate.hpp"
+#include "dem_reference/neighbour_list.hpp"
+#include "dem_reference/scene.hpp"
+#include "plate_mechanics/deflection.hpp"
+#include "common/units.hpp"
+#include "plate_mechanics/materials.hpp"
+#include "validation/dem_validation.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <set>
+
+using namespace nvs;
+using namespace nvs::dem;
+
+TEST_CASE("restitution convention: the damped oscillator rebounds with e_n", "[dem][contact]") {
+  // A linear oscillator with damping ratio zeta rebounds after half a damped period with
+  // e = exp(-pi zeta / sqrt(1 - zeta^2)); the convention's eta_n = 2 sqrt(m k) beta has zeta = beta.
+  for (const double e : {0.3, 0.5, 0.9, 0.99, 1.0}) {
+    const double zeta = restitution_damping_factor(e);
+    CHECK(std::exp(-std::numbers::pi * zeta / std::sqrt(1.0 - zeta * zeta)) == Approx(e).epsilon(1e-14));
+  }
+  const ContactMaterial m{0.9, 0.33, 0.2, 100.0};
+  const double ln_n = std::log(0.9), ln_t = std::log(0.33), pi2 = std::numbers::pi * std::numbers::pi;
+  CHECK(tangential_stiffness(m) == Approx(2.0 / 7.0 * 100.0 * (pi2 + ln_t * ln_t) / (pi2 + ln_n * ln_n)).epsilon(1e-14));
+  // Damped half period pi / sqrt(k/m - (eta/2m)^2).
+  const double meff = 1e-7, eta = 2.0 * std::sqrt(meff * m.k_n) * restitution_damping_factor(0.9);
+  CHECK(contact_time(m, meff) ==
+        Approx(std::numbers::pi / std::sqrt(m.k_n / meff - std::pow(eta / (2.0 * meff), 2))).epsilon(1e-12));
+}
+
+TEST_CASE("restitution: head-on impacts give e_n within 0.5 %, sticking impacts e_t", "[dem][validation]") {
+  for (const double e : {0.5, 0.9, 0.99}) {
+    const auto r = validation::validate_restitution(e, 0.33, 50.0);
+    INFO("e_n = " << e << ": particle-particle " << r.e_particle_particle << ", wall " << r.e_particle_wall);
+    CHECK(std::abs(r.e_particle_particle - e) / e < 5e-3);
+    CHECK(std::abs(r.e_particle_wall - e) / e < 5e-3);
+    CHECK(std::abs(r.e_t_measured - 0.33) / 0.33 < 0.05);
+    CHECK(r.max_overlap_fraction <= 0.05);
+  }
+  // Second order in the time step: four times the steps per contact, a sixteenth of the error.
+  const auto coarse = validation::validate_restitution(0.5, 0.33, 25.0), fine = validation::validate_restitution(0.5, 0.33, 100.0);
+  CHECK(std::abs(fine.e_particle_wall - 0.5) < std::abs(coarse.e_particle_wall - 0.5) / 10.0);
+}
+
+TEST_CASE("rolling down an incline at (5/7) g sin(theta)", "[dem][validation]") {
+  for (const double angle : {10.0, 20.0, 30.0}) {
+    const auto r = validation::validate_rolling(angle, 50.0);
+    CHECK(r.a_measured == Approx(r.a_theory).epsilon(1e-2));
+    CHECK(r.slip_velocity < 1e-6);
+  }
+}
+
+TEST_CASE("energy: a settled elastic frictionless bed conserves its total energy", "[dem][validation]") {
+  const auto r = validation::validate_energy(20000, 300, 50.0, 1);
+  INFO("relative drift " << r.relative_drift << ", relative to kinetic + stored " << r.drift_of_kinetic);
+  CHECK(r.relative_drift < 1e-5);
+  CHECK(r.contacts_settled > 300);
+}
+
+TEST_CASE("energy budget: what a damped impact loses is what the dashpots dissipated", "[dem][energy]") {
+  // A bead hits a wall at v in zero gravity with e_n = 0.6: it must lose (1 - e^2) m v^2 / 2, and
+  // the engine's dissipated-energy counter is accumulated independently, contact by contact.
+  Scene s;
+  s.gravity = {};
+  s.t_end = 1.0;
+  s.material.e_n = 0.6;
+  s.particles = {{{0, 0, 0.6e-3}, {0, 0, -1.0}, {}, 1e-3}};
+  s.planes = {{{0, 0, 0}, {0, 0, 1}, {}}};
+  // The counter's error is second order in the step: 1.4e-3 at 50 steps per contact, 8e-5 at 200.
+  s.steps_per_contact = 200.0;
+  DerivedParameters d;
+  auto sim = build_simulation(s, 1, &d);
+  sim->advance(std::llround(6.0 * d.contact_time / d.time_step));
+  const auto e = sim->energy();
+  const double m = sim->particles().mass[0];
+  const double v_out = sim->particles().vz[0];
+  CHECK(e.dissipated == Approx(0.5 * m * (1.0 - v_out * v_out)).epsilon(2e-4));
+  CHECK(e.balance() == Approx(0.5 * m).epsilon(2e-4));
+}
+
+TEST_CASE("neighbour list: every pair within the cut-off, and only those, against brute force", "[dem][neighbours]") {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 0.02), rad(0.2e-3, 0.4e-3);
+  Particles p;
+  for (int i = 0; i < 600; ++i) p.add({u(rng), u(rng), 0.5 * u(rng)}, {}, {}, rad(rng), 2500.0);
+  const double skin = 0.05e-3;
+  NeighbourList nl;
+  nl.build(p, skin, {});
+  std::set<std::pair<std::uint32_t, std::uint32_t>> listed, expected;
+  for (std::uint32_t i = 0; i < p.size(); ++i) {
+    for (std::uint32_t q = nl.row_start[i]; q < nl.row_start[i + 1]; ++q) listed.insert({i, nl.partner[q]});
+    for (std::uint32_t j = i + 1; j < p.size(); ++j) {
+      const double d = std::hypot(p.x[j] - p.x[i], p.y[j] - p.y[i], p.z[j] - p.z[i]);
+      if (d < p.radius[i] + p.radius[j] + skin) expected.insert({i, j});
+    }
+  }
+  CHECK(listed == expected);
+  CHECK(!expected.empty());
+  // The transposed index lists each pair once under its second particle.
+  std::size_t columns = 0;
+  for (std::uint32_t j = 0; j < p.size(); ++j) {
+    for (std::uint32_t k = nl.column_start[j]; k < nl.column_start[j + 1]; ++k) {
+      CHECK(nl.partner[nl.column_pair[k]] == j);
+      ++columns;
+    }
+  }
+  CHECK(columns == listed.size());
+}
+
+TEST_CASE("flexible plate: self-weight bending equals plate_mechanics' Navier series", "[dem][plate]") {
+  const auto steel = plate::material_or_error("steel", "test");
+  const plate::Plate body{0.62, 0.62, 1e-3, steel.E, steel.nu, steel.rho, 0.0, plate::PlateKind::plate};
+  FlexiblePlate surface;
+  surface.bending = self_weight_bending(body, gravity_acceleration, 1e-9);
+  for (const auto [x, y] : {std::pair{0.31, 0.31}, std::pair{0.1, 0.45}, std::pair{0.05, 0.05}}) {
+    const double w = plate::self_weight_deflection(body, x, y, 1e-12).w;
+    CHECK(-surface.at(x, y, 0.0).height == Approx(w).epsilon(1e-6));
+  }
+  // The slopes are the derivatives of the height (central differences).
+  const double h = 1e-6, x = 0.2, y = 0.4;
+  const auto c = surface.at(x, y, 0.0);
+  CHECK(c.slope_x == Approx((surface.at(x + h, y, 0).height - surface.at(x - h, y, 0).height) / (2 * h)).epsilon(1e-6));
+  CHECK(c.slope_y == Approx((surface.at(x, y + h, 0).height - surface.at(x, y - h, 0).height) / (2 * h)).epsilon(1e-6));
+}
+
+TEST_CASE("vibrating box: the box frame and the lab frame give the same motion", "[dem][boundaries]") {
+  // A bead bouncing in a closed box shaken at Gamma = 2: integrated with moving walls in the lab, and
+  // with fixed walls and gravity g - a_box(t) in the box's frame (where its velocity is relative to
+  // the box). Positions relative to the box agree to the time-stepping error over a few bounces
+  // (the motion is chaotic, so not for long).
+  const double omega = 2.0 * std::numbers::pi * 20.0, amplitude = 2.0 * 9.81 / (omega * omega);
+  auto scene = [&](bool box_frame) {
+    Scene s;
+    s.t_end = 1.0;
+    s.material.e_n = 0.8;
+    const double vz = box_frame ? -amplitude * omega : 0.0;
+    s.particles = {{{2e-3, 2e-3, 3e-3}, {0.05, 0.0, vz}, {}, 1e-3}};
+    s.box = BoxSpec{{0, 0, 0}, {4e-3, 4e-3, 8e-3}, false, {{0, 0, amplitude}, omega, 0.0}, box_frame};
+    return s;
+  };
+  DerivedParameters d;
+  auto lab = build_simulation(scene(false), 1, &d);
+  auto frame = build_simulation(scene(true), 1, &d);
+  const long long steps = std::llround(0.1 / d.time_step);
+  lab->advance(steps);
+  frame->advance(steps);
+  const double box_z = scene(false).box->motion.displacement(lab->time()).z;
+  CHECK(lab->particles().z[0] - box_z == Approx(frame->particles().z[0]).margin(2e-5));
+  CHECK(lab->particles().x[0] == Approx(frame->particles().x[0]).margin(2e-5));
+}
