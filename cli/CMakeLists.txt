@@ -5,3 +5,4 @@ add_executable(nvs main.cpp
   chladni_commands.cpp chladni_work_precision.cpp
   dem_commands.cpp validate_commands.cpp)
 target_link_libraries(nvs PRIVATE nvs::coarsen1d nvs::coarsen2d nvs::plate_mechanics nvs::chladni_theory nvs::dem_reference nvs::validation nvs::common CLI11::CLI11 nvs_warnings)
+target_compile_definitions(nvs PRIVATE NVS_SCENES_DIR="${PROJECT_SOURCE_DIR}/data/scenes")

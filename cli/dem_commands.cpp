@@ -1,9 +1,12 @@
 // `nvs dem ...`: the reference DEM engine (thesis chapter 2; SPEC.md section 8).
 // Verbs: run (a TOML scene to its end, with snapshots, energies and checkpoints), export-lammps (the
-// same scene as a LAMMPS input deck).
+// same scene as a LAMMPS input deck). A scene with a plate also gets the figures of where the beads
+// gather (plate_pattern.csv, plate_positions.csv).
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
 #include "common/atomic_file.hpp"
+#include "common/figures.hpp"
+#include "dem_reference/plate_pattern.hpp"
 #include "dem_reference/lammps_export.hpp"
 #include "dem_reference/scene_file.hpp"
 #include "dem_reference/scene_run.hpp"
@@ -52,6 +55,15 @@ void run_verb(const RunArgs& a, CLI::App* verb) {
                    {"k_t", dem::tangential_stiffness(r.parameters.contact)}, {"skin", r.parameters.skin},
                    {"energy_start", energy_json(r.energy_start)}, {"energy_end", energy_json(r.energy_end)}};
   write_json_atomically(std::filesystem::path(a.out) / "summary.json", j);
+  if (scene.plate) {
+    const auto uniform = dem::uniform_plate_pattern();
+    render_figures("dem_plate_pattern", a.out,
+                   {{"uniform_nodal", format_double(uniform.near_nodal_lines)},
+                    {"uniform_antinodal", format_double(uniform.near_antinodes)}, {"title_text", scene.name}});
+    render_figures("dem_plate_positions", a.out,
+                   {{"Lx", format_double(scene.plate->Lx)}, {"Ly", format_double(scene.plate->Ly)},
+                    {"k", std::to_string(scene.plate->k)}, {"l", std::to_string(scene.plate->l)}, {"title_text", scene.name}});
+  }
   std::ostringstream text;
   text << "dem run " << scene.name << ": " << r.particles << " particles, " << r.steps << " steps of "
        << r.parameters.time_step << " s to t = " << r.t_end << " s in " << r.wall_time_s << " s ("

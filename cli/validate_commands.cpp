@@ -7,6 +7,7 @@
 #include "common/atomic_file.hpp"
 #include "common/csv_table.hpp"
 #include "common/figures.hpp"
+#include "validation/angle_of_repose.hpp"
 #include "validation/dem_validation.hpp"
 
 #include <chrono>
@@ -104,6 +105,27 @@ void add_validate_commands(CLI::App& app) {
     });
   }
   {
+    struct Args { std::string scene = std::string(NVS_SCENES_DIR) + "/poured_pile.toml"; unsigned threads = 1; bool json = false; };
+    auto a = std::make_shared<Args>();
+    auto* v = validate->add_subcommand("repose", "angle of repose of a pile poured with the chapter 3 parameters, against the thesis's 22.7 degrees");
+    v->add_option("--scene", a->scene, "the pile's scene (default data/scenes/poured_pile.toml)");
+    v->add_option("--threads", a->threads, "threads");
+    v->add_flag("--json", a->json, "print one JSON object on stdout");
+    v->callback([a] {
+      constexpr double thesis_angle_deg = 22.7;  // thesis section 3.4
+      const auto r = validation::validate_repose(a->scene, std::max(1u, a->threads));
+      nlohmann::json j{{"angle_deg", r.angle_deg}, {"left_deg", r.left_deg}, {"right_deg", r.right_deg},
+                       {"thesis_deg", thesis_angle_deg}, {"peak_height_m", r.peak_height_m},
+                       {"left_columns", r.left_columns}, {"right_columns", r.right_columns},
+                       {"kinetic_energy_end", r.kinetic_energy_end}, {"particles", r.particles}, {"steps", r.steps},
+                       {"max_overlap_fraction", r.max_overlap_fraction}, {"wall_time_s", r.wall_time_s}, {"scene", a->scene}};
+      std::ostringstream text;
+      text << "angle of repose: " << r.angle_deg << " degrees (flanks " << r.left_deg << " and " << r.right_deg
+           << "), thesis " << thesis_angle_deg << "\n";
+      report(a->json, j, text.str());
+    });
+  }
+  {
     struct Args { int grid = 15; double t = 5.0, spc = 50.0, impact = 1.0; unsigned threads = 1; std::string out; bool json = false; };
     auto a = std::make_shared<Args>();
     auto* v = validate->add_subcommand("chladni-gravity", "beads on the resonating plate (Gamma = 0.91) against the averaged theory (Fig. 6.5)");
@@ -131,7 +153,7 @@ void add_validate_commands(CLI::App& app) {
           csv.end_row();
         }
         write_file_atomically(std::filesystem::path(a->out) / "positions.csv", csv.text());
-        render_figures("chladni_gravity.gp", a->out);
+        render_figures("chladni_gravity", a->out, {{"t_end", format_double(a->t)}});
       }
       nlohmann::json j{{"rms_error_m", r.rms_error_m}, {"max_error_m", r.max_error_m},
                        {"mean_displacement_m", r.mean_displacement_m},

@@ -1,6 +1,12 @@
 add_library(nvs_dem_reference
   contact_parameters.cpp particles.cpp plane_wall.cpp flexible_plate.cpp neighbour_list.cpp simulation.cpp
-  scene.cpp scene_file.cpp vtk_output.cpp checkpoint.cpp scene_run.cpp lammps_export.cpp)
+  scene.cpp scene_file.cpp vtk_output.cpp checkpoint.cpp scene_run.cpp lammps_export.cpp plate_pattern.cpp)
 add_library(nvs::dem_reference ALIAS nvs_dem_reference)
 target_include_directories(nvs_dem_reference PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nvs_dem_reference PUBLIC nvs::common PRIVATE nvs::plate_mechanics tomlplusplus::tomlplusplus nvs_warnings)
+# The force loop is the engine's cost: built for the machine it runs on (AVX2/AVX-512 and FMA where
+# there are) unless NVS_PORTABLE is set.
+option(NVS_PORTABLE "build the DEM engine for a generic x86-64 (no -march=native)" OFF)
+if(NOT NVS_PORTABLE)
+  target_compile_options(nvs_dem_reference PRIVATE -march=native)
+endif()

@@ -50,21 +50,21 @@ Particles place_particles(const Scene& s) {
     auto stream = realisation_stream(f.seed, 0);
     const auto diameters = polydisperse_diameters(f.count, f.diameter, f.diameter_sd, f.clip_sigma, stream);
     const double d_max = *std::max_element(diameters.begin(), diameters.end());
-    const double a = std::max(f.spacing, d_max);
-    const auto sites = [&](double lo, double hi) { return static_cast<std::size_t>(std::floor((hi - lo) / a)); };
-    const std::size_t nx = sites(f.lower.x, f.upper.x), ny = sites(f.lower.y, f.upper.y), nz = sites(f.lower.z, f.upper.z);
+    const Vec3 a{std::max(f.spacing.x, d_max), std::max(f.spacing.y, d_max), std::max(f.spacing.z, d_max)};
+    const auto sites = [&](double lo, double hi, double step) { return static_cast<std::size_t>(std::floor((hi - lo) / step)); };
+    const std::size_t nx = sites(f.lower.x, f.upper.x, a.x), ny = sites(f.lower.y, f.upper.y, a.y),
+                      nz = sites(f.lower.z, f.upper.z, a.z);
     if (nx * ny * nz < f.count) {
       throw InputError(where(s) + ": [fill] region " + vec_text(f.lower) + ".." + vec_text(f.upper) + " holds " +
-                       std::to_string(nx * ny * nz) + " lattice sites of spacing " + format_double(a) + ", not count = " +
+                       std::to_string(nx * ny * nz) + " lattice sites of spacing " + vec_text(a) + ", not count = " +
                        std::to_string(f.count));
     }
     for (std::size_t k = 0; k < f.count; ++k) {
       const std::size_t ix = k % nx, iy = (k / nx) % ny, iz = k / (nx * ny);
-      const double free = 0.5 * (a - diameters[k]) * f.jitter;
-      auto jitter = [&] { return free * (2.0 * uniform_open01(stream) - 1.0); };
-      const double jx = jitter(), jy = jitter(), jz = jitter();
-      const Vec3 pos{f.lower.x + (static_cast<double>(ix) + 0.5) * a + jx, f.lower.y + (static_cast<double>(iy) + 0.5) * a + jy,
-                     f.lower.z + (static_cast<double>(iz) + 0.5) * a + jz};
+      auto jitter = [&](double step) { return 0.5 * (step - diameters[k]) * f.jitter * (2.0 * uniform_open01(stream) - 1.0); };
+      const double jx = jitter(a.x), jy = jitter(a.y), jz = jitter(a.z);
+      const Vec3 pos{f.lower.x + (static_cast<double>(ix) + 0.5) * a.x + jx, f.lower.y + (static_cast<double>(iy) + 0.5) * a.y + jy,
+                     f.lower.z + (static_cast<double>(iz) + 0.5) * a.z + jz};
       const double vx = f.velocity_sd * standard_normal(stream), vy = f.velocity_sd * standard_normal(stream),
                    vz = f.velocity_sd * standard_normal(stream);
       if (s.box && !inside_box(*s.box, pos, 0.5 * diameters[k])) {

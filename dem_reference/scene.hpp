@@ -34,14 +34,15 @@ struct ParticleSpec {
 };
 
 // `count` particles of Gaussian diameters (clipped at clip_sigma standard deviations) placed in the
-// region lower..upper, on a simple cubic lattice of spacing `spacing` (default: the largest
-// diameter) filled x first, then y, then z, each shifted by a random jitter of up to `jitter`
-// times the free space, with random velocities of standard deviation velocity_sd per component.
+// region lower..upper, on a rectangular lattice of spacing `spacing` per axis (each at least the
+// largest diameter) filled x first, then y, then z, each shifted by a random jitter of up to
+// `jitter` times the free space along each axis, with random velocities of standard deviation
+// velocity_sd per component.
 struct FillSpec {
   std::size_t count = 0;
   double diameter = 0.0, diameter_sd = 0.0, clip_sigma = 2.0;
   Vec3 lower, upper;
-  double spacing = 0.0;
+  Vec3 spacing;  // 0: the largest diameter
   double jitter = 0.0;
   double velocity_sd = 0.0;
   std::uint64_t seed = 1;

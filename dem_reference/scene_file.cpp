@@ -103,6 +103,18 @@ class TableReader {
     return {c[0], c[1], c[2]};
   }
 
+  // A lattice spacing: one number for every axis or an array of three; 0 when absent.
+  Vec3 spacing(const std::string& key) {
+    const toml::node* node = table_.get(key);
+    if (node && node->is_array()) {
+      const Vec3 v = vector(key, std::nullopt);
+      if (v.x < 0.0 || v.y < 0.0 || v.z < 0.0) fail(node, key, "must be non-negative");
+      return v;
+    }
+    const double a = number(key, 0.0, Range::non_negative);
+    return {a, a, a};
+  }
+
   // A sub-table, or nullptr when absent.
   const toml::table* table(const std::string& key) {
     const toml::node* node = find(key);
@@ -169,7 +181,7 @@ void read_fill(TableReader& r, FillSpec& f) {
   f.clip_sigma = r.number("clip_sigma", f.clip_sigma, Range::positive);
   f.lower = r.vector("lower", std::nullopt);
   f.upper = r.vector("upper", std::nullopt);
-  f.spacing = r.number("spacing", 0.0, Range::non_negative);
+  f.spacing = r.spacing("spacing");
   f.jitter = r.number("jitter", 0.0, Range::non_negative);
   if (f.jitter > 1.0) r.fail(nullptr, "jitter", format_double(f.jitter) + ": must be at most 1");
   f.velocity_sd = r.number("velocity_sd", 0.0, Range::non_negative);

@@ -5,6 +5,7 @@
 #include "common/error.hpp"
 #include "common/number_format.hpp"
 #include "dem_reference/checkpoint.hpp"
+#include "dem_reference/plate_pattern.hpp"
 #include "dem_reference/vtk_output.hpp"
 
 #include <chrono>
@@ -55,6 +56,13 @@ SceneRunReport run_scene(const Scene& scene, const SceneRunOptions& options) {
   PvdCollection pvd(options.out / "particles.pvd");
   CsvText energies({"time", "kinetic_translational", "kinetic_rotational", "potential", "stored", "dissipated",
                     "boundary_work", "balance", "max_overlap_fraction", "contacts"});
+  CsvText pattern({"time", "near_nodal_lines", "near_antinodes"});
+  auto pattern_row = [&] {
+    if (!sim->plate()) return;
+    const auto shares = plate_pattern(*sim->plate(), sim->particles());
+    pattern << sim->time() << shares.near_nodal_lines << shares.near_antinodes;
+    pattern.end_row();
+  };
   auto snapshot = [&] {
     if (!options.write_snapshots) return;
     char name[64];
@@ -66,6 +74,7 @@ SceneRunReport run_scene(const Scene& scene, const SceneRunOptions& options) {
   report.t_start = sim->time();
   report.energy_start = sim->energy();
   add_energy_row(energies, *sim);
+  pattern_row();
   snapshot();
   double stepping = 0.0;
   long long step = first_step;
@@ -78,12 +87,25 @@ SceneRunReport run_scene(const Scene& scene, const SceneRunOptions& options) {
     sim->advance(target - step);
     stepping += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     step = target;
-    if (step % energy_every == 0 || step == last_step) add_energy_row(energies, *sim);
+    if (step % energy_every == 0 || step == last_step) {
+      add_energy_row(energies, *sim);
+      pattern_row();
+    }
     if (step % snapshot_every == 0 || step == last_step) snapshot();
     if (step % checkpoint_every == 0 || step == last_step) write_checkpoint(options.out / "checkpoint.bin", *sim);
     write_file_atomically(options.out / "energies.csv", energies.text());
   }
   write_file_atomically(options.out / "energies.csv", energies.text());
+  if (sim->plate()) {
+    write_file_atomically(options.out / "plate_pattern.csv", pattern.text());
+    CsvText positions({"x", "y"});
+    const Particles& p = sim->particles();
+    for (const auto i : id_order(p)) {
+      positions << p.x[i] << p.y[i];
+      positions.end_row();
+    }
+    write_file_atomically(options.out / "plate_positions.csv", positions.text());
+  }
   if (run_steps == 0) write_checkpoint(options.out / "checkpoint.bin", *sim);
 
   report.steps = run_steps;

@@ -3,6 +3,9 @@
 //                      dissipated, boundary_work, balance, max_overlap_fraction, contacts
 //   DIR/particles.pvd  with DIR/snapshots/particles_NNNNNN.vtp (ParaView)
 //   DIR/checkpoint.bin at every checkpoint interval and at the end (restart with --restart)
+//   DIR/plate_pattern.csv, DIR/plate_positions.csv  with a flexible plate: the shares of beads near
+//                      its nodal lines and anti-nodes at each energy row (plate_pattern.hpp), and the
+//                      final positions
 // A restart continues from the checkpoint's time; the run stops at t_end (or the scene's). The
 // report's throughput counts time steps only (not output), as LAMMPS's loop time does.
 #pragma once

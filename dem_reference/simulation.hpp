@@ -90,6 +90,7 @@ class Simulation {
  private:
   struct BlockTally {
     double dissipated = 0.0, boundary_work = 0.0, stored = 0.0, max_overlap = 0.0, max_displacement2 = 0.0;
+    double speed_bound = 0.0;  // largest |vx| + |vy| + |vz| of the block's predicted velocities
     long long contacts = 0;
   };
   void compute_forces(double spring_dt);
@@ -100,7 +101,21 @@ class Simulation {
   Vec3 effective_gravity(double t) const;
   std::size_t block_end(std::size_t block) const;
 
+  // A wall where it is at the current step.
+  struct SurfaceNow {
+    Vec3 point, inward, velocity;
+    double speed_bound = 0.0;  // |v|_1
+  };
+  void sync_contact_flags();
+
   std::vector<PlaneWall> walls_;
+  std::vector<SurfaceNow> walls_now_;
+  double speed_bound_ = 0.0;
+  // Whether a pair had a force (1: contact, 2: opening or closing, 0: none) and which surfaces a
+  // particle touched in the last step: only these springs need resetting and gathering.
+  std::vector<std::uint8_t> pair_active_;
+  std::vector<double> pair_sqrt_m_eff_;  // sqrt(m_i m_j / (m_i + m_j)) of each listed pair
+  std::vector<std::uint32_t> wall_active_;
   std::optional<FlexiblePlate> plate_;
   SpringDashpotLaw law_;
   EngineSettings settings_;

@@ -26,15 +26,17 @@ struct CundallStrackTangential {
   Result force(Vec3& stretch, const Vec3& normal, const Vec3& v_t, const Vec3& stretching, double eta_t,
                double normal_force, double dt) const {
     stretch += dt * stretching;
-    const double length_before = norm(stretch);
-    stretch -= dot(stretch, normal) * normal;
-    const double length_after = norm(stretch);
-    if (length_after > 0.0) stretch *= length_before / length_after;
+    const double length2_before = norm_squared(stretch);
+    if (length2_before > 0.0) {
+      stretch -= dot(stretch, normal) * normal;
+      const double length2_after = norm_squared(stretch);
+      if (length2_after > 0.0) stretch *= std::sqrt(length2_before / length2_after);
+    }
     Vec3 f = -(k_t * stretch + eta_t * v_t);
     const double limit = mu * std::abs(normal_force);
-    const double magnitude = norm(f);
-    if (magnitude > limit) {
-      f *= magnitude > 0.0 ? limit / magnitude : 0.0;
+    const double magnitude2 = norm_squared(f);
+    if (magnitude2 > limit * limit) {
+      f *= limit / std::sqrt(magnitude2);
       stretch = k_t > 0.0 ? -(1.0 / k_t) * (f + eta_t * v_t) : Vec3{};
       return {f, -dot(f, v_t), 0.5 * k_t * norm_squared(stretch)};
     }

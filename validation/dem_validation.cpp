@@ -158,7 +158,7 @@ EnergyResult validate_energy(long long steps, std::size_t particles, double step
   dem::Scene settle = impact_scene(0.3, 0.3, 0.5, steps_per_contact);
   settle.gravity = {0.0, 0.0, -standard_gravity};
   settle.box = dem::BoxSpec{{0, 0, 0}, {side, side, height}, false, {}, false};
-  settle.fill = dem::FillSpec{particles, bead_diameter, 0.0, 2.0, {0, 0, 0}, {side, side, height}, spacing, 0.5, pour_speed, 7};
+  settle.fill = dem::FillSpec{particles, bead_diameter, 0.0, 2.0, {0, 0, 0}, {side, side, height}, {spacing, spacing, spacing}, 0.5, pour_speed, 7};
   dem::DerivedParameters d;
   auto bed = dem::build_simulation(settle, threads, &d);
   bed->advance(std::llround(settle_time / d.time_step));

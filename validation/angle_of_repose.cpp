@@ -1,0 +1,76 @@
+#include "validation/angle_of_repose.hpp"
+
+#include "common/error.hpp"
+#include "dem_reference/scene_file.hpp"
+
+#include <gsl/gsl_fit.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+namespace nvs::validation {
+
+namespace {
+
+constexpr double column_width = 1e-3;  // m
+constexpr double flank_low = 0.2, flank_high = 0.8;
+
+double flank_angle(const std::vector<double>& x, const std::vector<double>& h) {
+  if (x.size() < 2) return std::nan("");
+  double c0 = 0.0, c1 = 0.0, cov00 = 0.0, cov01 = 0.0, cov11 = 0.0, sumsq = 0.0;
+  if (gsl_fit_linear(x.data(), 1, h.data(), 1, x.size(), &c0, &c1, &cov00, &cov01, &cov11, &sumsq) != 0) {
+    throw SolverError("angle of repose: the least-squares line through a flank failed (GSL)");
+  }
+  return std::atan(std::abs(c1)) * 180.0 / std::numbers::pi;
+}
+
+}  // namespace
+
+ReposeResult heap_flank_angles(const dem::Particles& p, double x_min, double x_max) {
+  const auto columns = static_cast<std::size_t>(std::ceil((x_max - x_min) / column_width));
+  std::vector<double> top(columns, 0.0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto c = static_cast<std::size_t>(std::clamp((p.x[i] - x_min) / column_width, 0.0, static_cast<double>(columns - 1)));
+    top[c] = std::max(top[c], p.z[i] + p.radius[i]);
+  }
+  const auto peak = static_cast<std::size_t>(std::max_element(top.begin(), top.end()) - top.begin());
+  ReposeResult r;
+  r.peak_height_m = top[peak];
+  std::vector<double> lx, lh, rx, rh;
+  for (std::size_t c = 0; c < columns; ++c) {
+    const double h = top[c];
+    if (h < flank_low * r.peak_height_m || h > flank_high * r.peak_height_m) continue;
+    const double x = x_min + (static_cast<double>(c) + 0.5) * column_width;
+    (c < peak ? lx : rx).push_back(x);
+    (c < peak ? lh : rh).push_back(h);
+  }
+  r.left_columns = static_cast<int>(lx.size());
+  r.right_columns = static_cast<int>(rx.size());
+  r.left_deg = flank_angle(lx, lh);
+  r.right_deg = flank_angle(rx, rh);
+  r.angle_deg = 0.5 * (r.left_deg + r.right_deg);
+  r.particles = p.size();
+  return r;
+}
+
+ReposeResult validate_repose(const std::filesystem::path& scene_file, unsigned threads) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const dem::Scene scene = dem::load_scene(scene_file);
+  if (!scene.box) throw InputError(scene_file.string() + ": the angle of repose needs a [box] (the pile lies along x)");
+  dem::DerivedParameters d;
+  auto sim = dem::build_simulation(scene, threads, &d);
+  const long long steps = std::llround(scene.t_end / d.time_step);
+  sim->advance(steps);
+  ReposeResult r = heap_flank_angles(sim->particles(), scene.box->lower.x, scene.box->upper.x);
+  const auto e = sim->energy();
+  r.kinetic_energy_end = e.kinetic_translational + e.kinetic_rotational;
+  r.steps = steps;
+  r.max_overlap_fraction = sim->state().max_overlap_fraction;
+  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace nvs::validation
