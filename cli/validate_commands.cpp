@@ -126,7 +126,7 @@ void add_validate_commands(CLI::App& app) {
     });
   }
   {
-    struct Args { int grid = 15; double t = 5.0, spc = 50.0, impact = 1.0; unsigned threads = 1; std::string out; bool json = false; };
+    struct Args { int grid = 15; double t = 5.0, spc = 50.0, impact = 1.0; unsigned threads = 1; std::string out, theory = "averaged"; bool json = false; };
     auto a = std::make_shared<Args>();
     auto* v = validate->add_subcommand("chladni-gravity", "beads on the resonating plate (Gamma = 0.91) against the averaged theory (Fig. 6.5)");
     v->add_option("--particles", a->grid, "particles per side of the grid on the upper-right quarter (15: 225 beads, 30: 900)");
@@ -134,6 +134,7 @@ void add_validate_commands(CLI::App& app) {
     v->add_option("--steps-per-contact", a->spc, "time steps per contact duration");
     v->add_option("--impact-speed", a->impact, "impact speed (m/s) at which the largest overlap is 5 % (sets k_n)");
     v->add_option("--threads", a->threads, "threads");
+    v->add_option("--theory", a->theory, "averaged (eq. 6.6, as nvs chladni predict) or full (the un-averaged small-slope equations, --method full)");
     v->add_option("--out", a->out, "folder for positions.csv (DEM and theory) and the overlay figure");
     v->add_flag("--json", a->json, "print one JSON object on stdout");
     v->callback([a] {
@@ -142,7 +143,8 @@ void add_validate_commands(CLI::App& app) {
       require_positive(a->impact, "--impact-speed");
       if (a->grid < 1) throw InputError("--particles = " + std::to_string(a->grid) + ": must be at least 1");
       const auto t0 = std::chrono::steady_clock::now();
-      validation::ChladniGravityOptions o{a->grid, a->t, a->spc, a->impact, std::max(1u, a->threads)};
+      if (a->theory != "averaged" && a->theory != "full") throw InputError("--theory = " + a->theory + ": must be averaged or full");
+      validation::ChladniGravityOptions o{a->grid, a->t, a->spc, a->impact, std::max(1u, a->threads), a->theory == "full"};
       const auto r = validation::validate_chladni_gravity(o);
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (!a->out.empty()) {
@@ -160,7 +162,7 @@ void add_validate_commands(CLI::App& app) {
                        {"rms_error_fraction", r.rms_error_m / r.mean_displacement_m}, {"wall_time_s", wall},
                        {"particles", r.points.size()}, {"grid", a->grid}, {"t", a->t}, {"k_n", r.k_n},
                        {"time_step", r.time_step}, {"steps", r.steps}, {"dem_time_s", r.dem_time_s},
-                       {"theory_time_s", r.theory_time_s}, {"max_overlap_fraction", r.max_overlap_fraction}};
+                       {"theory_time_s", r.theory_time_s}, {"max_overlap_fraction", r.max_overlap_fraction}, {"theory", a->theory}};
       std::ostringstream text;
       text << "chladni-gravity: " << r.points.size() << " beads after " << a->t << " s: RMS distance DEM-theory "
            << r.rms_error_m << " m (" << 100.0 * r.rms_error_m / r.mean_displacement_m << " % of the mean displacement "

@@ -22,8 +22,8 @@ class Writer {
   void value(const T& v) {
     bytes_.append(reinterpret_cast<const char*>(&v), sizeof(T));
   }
-  template <class T>
-  void array(const std::vector<T>& v) {
+  template <class T, class A>
+  void array(const std::vector<T, A>& v) {
     value(static_cast<std::uint64_t>(v.size()));
     bytes_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
   }
@@ -39,11 +39,11 @@ class Reader {
     take(&v, sizeof(T));
     return v;
   }
-  template <class T>
-  std::vector<T> array() {
+  template <class T, class A = std::allocator<T>>
+  std::vector<T, A> array() {
     const auto n = value<std::uint64_t>();
     if (n > (bytes_.size() - at_) / sizeof(T)) fail("truncated");
-    std::vector<T> v(n);
+    std::vector<T, A> v(n);
     take(v.data(), n * sizeof(T));
     return v;
   }
@@ -79,7 +79,7 @@ void write_checkpoint(const std::filesystem::path& path, const Simulation& sim) 
   w.value(static_cast<std::uint64_t>(s.particles.size()));
   w.value(static_cast<std::uint64_t>(sim.surface_count()));
   w.value(sim.settings().time_step);
-  each_particle_array(s.particles, [&](const std::vector<double>& a) { w.array(a); });
+  each_particle_array(s.particles, [&](const aligned_vector<double>& a) { w.array(a); });
   w.array(s.particles.id);
   const NeighbourList& nl = s.neighbours;
   w.array(nl.row_start);
@@ -113,17 +113,17 @@ void restore_checkpoint(const std::filesystem::path& path, Simulation& sim) {
            std::to_string(sim.surface_count()) + " and " + format_double(sim.settings().time_step));
   }
   EngineState s;
-  each_particle_array(s.particles, [&](std::vector<double>& a) { a = r.array<double>(); });
-  s.particles.id = r.array<std::int64_t>();
+  each_particle_array(s.particles, [&](aligned_vector<double>& a) { a = r.array<double, CacheAlignedAllocator<double>>(); });
+  s.particles.id = r.array<std::int64_t, CacheAlignedAllocator<std::int64_t>>();
   s.neighbours.row_start = r.array<std::uint32_t>();
   s.neighbours.partner = r.array<std::uint32_t>();
   s.neighbours.stretch = r.array<Vec3>();
   s.neighbours.column_start = r.array<std::uint32_t>();
   s.neighbours.column_pair = r.array<std::uint32_t>();
-  s.wall_stretch = r.array<Vec3>();
-  s.reference_x = r.array<double>();
-  s.reference_y = r.array<double>();
-  s.reference_z = r.array<double>();
+  s.wall_stretch = r.array<Vec3, CacheAlignedAllocator<Vec3>>();
+  s.reference_x = r.array<double, CacheAlignedAllocator<double>>();
+  s.reference_y = r.array<double, CacheAlignedAllocator<double>>();
+  s.reference_z = r.array<double, CacheAlignedAllocator<double>>();
   for (double* v : {&s.time, &s.dissipated, &s.boundary_work, &s.stored, &s.max_overlap_fraction, &s.last_max_overlap_fraction}) *v = r.value<double>();
   for (long long* v : {&s.steps, &s.neighbour_builds, &s.contacts}) *v = r.value<long long>();
   s.forces_ready = r.value<std::uint8_t>() != 0;

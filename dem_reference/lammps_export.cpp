@@ -119,7 +119,10 @@ LammpsDeck lammps_deck(const Scene& scene, const std::string& data_file_name, co
     in << "fix wall" << ++wall << " all wall/gran hooke/history " << wall_args << " " << axis << " "
        << (lower ? g17(at) : std::string("NULL")) << " " << (lower ? std::string("NULL") : g17(at)) << "\n";
   }
-  in << "thermo_style custom step atoms ke\nthermo " << std::max(1LL, steps / 10) << "\nrun " << steps << "\n";
+  // ke is the translational kinetic energy only; erotate/sphere adds the rotational part, which nvs
+  // reports beside it (energies.csv, energy_end), so the two runs can be compared term by term.
+  in << "compute erot all erotate/sphere\nthermo_style custom step atoms ke c_erot\n"
+     << "thermo " << std::max(1LL, steps / 10) << "\nrun " << steps << "\n";
 
   std::ostringstream notes;
   notes << "export-lammps: damping gamma = eta / m_eff for two mean particles (pairs) and one (walls); exact for equal sizes\n";

@@ -13,8 +13,8 @@ namespace {
 constexpr double sphere_inertia_factor = 2.0 / 5.0;
 
 template <class T>
-void permute_array(std::vector<T>& values, const std::vector<std::uint32_t>& order) {
-  std::vector<T> out(values.size());
+void permute_array(aligned_vector<T>& values, const std::vector<std::uint32_t>& order) {
+  aligned_vector<T> out(values.size());
   for (std::size_t k = 0; k < order.size(); ++k) out[k] = values[order[k]];
   values.swap(out);
 }

@@ -5,6 +5,7 @@
 // and writes output in id order.
 #pragma once
 
+#include "dem_reference/cache_aligned.hpp"
 #include "dem_reference/vec3.hpp"
 
 #include <cstddef>
@@ -15,13 +16,13 @@
 namespace nvs::dem {
 
 struct Particles {
-  std::vector<double> x, y, z;
-  std::vector<double> vx, vy, vz;
-  std::vector<double> wx, wy, wz;
-  std::vector<double> fx, fy, fz;
-  std::vector<double> tx, ty, tz;
-  std::vector<double> radius, mass, inv_mass, inv_inertia;
-  std::vector<std::int64_t> id;
+  aligned_vector<double> x, y, z;
+  aligned_vector<double> vx, vy, vz;
+  aligned_vector<double> wx, wy, wz;
+  aligned_vector<double> fx, fy, fz;
+  aligned_vector<double> tx, ty, tz;
+  aligned_vector<double> radius, mass, inv_mass, inv_inertia;
+  aligned_vector<std::int64_t> id;
 
   std::size_t size() const { return x.size(); }
   void add(const Vec3& position, const Vec3& velocity, const Vec3& angular_velocity, double r, double density);

@@ -20,7 +20,14 @@ constexpr double bending_relative_cutoff = 1e-6;
 std::string where(const Scene& s) { return s.source.empty() ? std::string("scene") : s.source.string(); }
 
 std::string vec_text(const Vec3& v) {
-  return "(" + format_double(v.x) + ", " + format_double(v.y) + ", " + format_double(v.z) + ")";
+  std::string text = "(";
+  text += format_double(v.x);
+  text += ", ";
+  text += format_double(v.y);
+  text += ", ";
+  text += format_double(v.z);
+  text += ")";
+  return text;
 }
 
 // Inside, or touching a face with an overlap below `r` times the admissible overlap fraction (a
@@ -51,7 +58,11 @@ Particles place_particles(const Scene& s) {
     const auto diameters = polydisperse_diameters(f.count, f.diameter, f.diameter_sd, f.clip_sigma, stream);
     const double d_max = *std::max_element(diameters.begin(), diameters.end());
     const Vec3 a{std::max(f.spacing.x, d_max), std::max(f.spacing.y, d_max), std::max(f.spacing.z, d_max)};
-    const auto sites = [&](double lo, double hi, double step) { return static_cast<std::size_t>(std::floor((hi - lo) / step)); };
+    // Sites that fit, forgiving the rounding of a region given as a whole number of spacings.
+    constexpr double rounding = 1e-9;
+    const auto sites = [&](double lo, double hi, double step) {
+      return static_cast<std::size_t>(std::floor((hi - lo) / step + rounding));
+    };
     const std::size_t nx = sites(f.lower.x, f.upper.x, a.x), ny = sites(f.lower.y, f.upper.y, a.y),
                       nz = sites(f.lower.z, f.upper.z, a.z);
     if (nx * ny * nz < f.count) {

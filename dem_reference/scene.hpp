@@ -3,6 +3,7 @@
 // Simulation by build_simulation. Every length is in metres, every time in seconds.
 #pragma once
 
+#include "common/units.hpp"
 #include "dem_reference/boundary_motion.hpp"
 #include "dem_reference/contact_parameters.hpp"
 #include "dem_reference/simulation.hpp"
@@ -83,7 +84,7 @@ struct Scene {
   double t_end = 0.0;
   std::optional<double> time_step;   // s; default: contact_time / steps_per_contact
   double steps_per_contact = 50.0;
-  Vec3 gravity{0.0, 0.0, -9.81};
+  Vec3 gravity{0.0, 0.0, -gravity_acceleration};
   bool particle_contacts = true;
   double skin_fraction = 0.1;        // Verlet skin, a fraction of the mean diameter
   double overlap_limit = 0.05;       // largest admissible overlap / diameter (reported when exceeded)

@@ -23,10 +23,18 @@ Simulation::Simulation(Particles particles, std::vector<PlaneWall> walls, std::o
   state_.reference_z = state_.particles.z;
   state_.neighbours.row_start.assign(n + 1, 0);
   state_.neighbours.column_start.assign(n + 1, 0);
-  for (auto* v : {&vx_, &vy_, &vz_, &wx_, &wy_, &wz_}) v->assign(n, 0.0);
+  placement_.resize(n);
+  motion_.resize(n);
   tallies_.resize((n + particles_per_block - 1) / particles_per_block);
   team_ = std::make_unique<WorkerTeam>(std::max(1u, settings_.threads));
-  if (settings_.particle_contacts) rebuild_neighbours();
+  scatter_ = team_->size() == 1;
+  reaction_force_.assign(n, Vec3{});
+  reaction_torque_.assign(n, Vec3{});
+  if (settings_.particle_contacts) {
+    rebuild_neighbours();
+  } else {
+    sync_contact_flags();
+  }
 }
 
 Simulation::~Simulation() = default;
@@ -67,14 +75,10 @@ void Simulation::rebuild_neighbours() {
     h.j = b;
   }
   p.permute(order);
-  for (auto* v : {&vx_, &vy_, &vz_, &wx_, &wy_, &wz_}) {
-    if (v->size() != order.size()) continue;
-    std::vector<double> out(order.size());
-    for (std::size_t k = 0; k < order.size(); ++k) out[k] = (*v)[order[k]];
-    v->swap(out);
-  }
+  permute_packed(placement_, order);
+  permute_packed(motion_, order);
   const std::size_t s = surface_count();
-  std::vector<Vec3> wall_stretch(state_.wall_stretch.size());
+  aligned_vector<Vec3> wall_stretch(state_.wall_stretch.size());
   for (std::size_t k = 0; k < order.size(); ++k) {
     for (std::size_t w = 0; w < s; ++w) wall_stretch[k * s + w] = state_.wall_stretch[order[k] * s + w];
   }
@@ -87,9 +91,43 @@ void Simulation::rebuild_neighbours() {
   sync_contact_flags();
 }
 
+template <class T>
+void Simulation::permute_packed(aligned_vector<T>& values, const std::vector<std::uint32_t>& order) {
+  aligned_vector<T> out(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) out[k] = values[order[k]];
+  values.swap(out);
+}
+
+void Simulation::pack(std::size_t i, const Vec3& v_step, const Vec3& w_step) {
+  const Particles& p = state_.particles;
+  placement_[i] = {p.x[i], p.y[i], p.z[i], p.radius[i]};
+  motion_[i] = {v_step, w_step, p.velocity(i), p.angular_velocity(i)};
+}
+
+void Simulation::split_blocks() {
+  // Contiguous runs of blocks of about equal work (a particle plus its listed pairs), one per
+  // thread: a thread then mostly reads neighbours it wrote itself, instead of taking them from the
+  // other core's cache (interleaved blocks ran two threads at the speed of one, measured).
+  const NeighbourList& nl = state_.neighbours;
+  const std::size_t blocks = tallies_.size(), threads = team_->size();
+  auto work = [&](std::size_t b) {
+    const std::size_t first = b * particles_per_block, last = block_end(b);
+    return static_cast<double>(last - first) + (nl.row_start.size() > last ? nl.row_start[last] - nl.row_start[first] : 0.0);
+  };
+  double total = 0.0;
+  for (std::size_t b = 0; b < blocks; ++b) total += work(b);
+  segments_.assign(1, 0);
+  double done = 0.0;
+  for (std::size_t b = 0; b < blocks && segments_.size() < threads; ++b) {
+    done += work(b);
+    if (done >= total * static_cast<double>(segments_.size()) / static_cast<double>(threads)) segments_.push_back(b + 1);
+  }
+  while (segments_.size() <= threads) segments_.push_back(blocks);
+}
+
 void Simulation::sync_contact_flags() {
   const std::size_t pairs = state_.neighbours.pair_count();
-  for (auto* a : {&pair_fx_, &pair_fy_, &pair_fz_, &pair_cx_, &pair_cy_, &pair_cz_}) a->assign(pairs, 0.0);
+  pair_force_.assign(pairs, PairForce{});
   auto nonzero = [](const Vec3& v) { return v.x != 0.0 || v.y != 0.0 || v.z != 0.0; };
   pair_active_.resize(pairs);
   pair_sqrt_m_eff_.resize(pairs);
@@ -109,6 +147,7 @@ void Simulation::sync_contact_flags() {
       if (nonzero(state_.wall_stretch[i * s + w])) wall_active_[i] |= 1u << w;
     }
   }
+  split_blocks();
 }
 
 void Simulation::forces_on_block(std::size_t block, double spring_dt) {
@@ -123,8 +162,10 @@ void Simulation::forces_on_block(std::size_t block, double spring_dt) {
   // with no particle faster than speed_bound_ (L1 norm), a pair's gap must be below dt speed_bound_.
   const double pair_reach = spring_dt * speed_bound_;
   for (std::size_t i = block * particles_per_block; i < block_end(block); ++i) {
-    const Vec3 xi = p.position(i), vi{vx_[i], vy_[i], vz_[i]}, wi{wx_[i], wy_[i], wz_[i]};
-    const double ri = p.radius[i], mi = p.mass[i];
+    const Placement& pi = placement_[i];
+    const Motion& ki = motion_[i];
+    const Vec3 xi{pi.x, pi.y, pi.z}, vi = ki.v_step, wi = ki.w_step;
+    const double ri = pi.r, mi = p.mass[i];
     Vec3 f = mi * g, torque{};
     tally.boundary_work += spring_dt * dot(mi * frame_force_per_mass, vi);
     std::uint32_t& touching = wall_active_[i];
@@ -149,7 +190,7 @@ void Simulation::forces_on_block(std::size_t block, double spring_dt) {
         return;
       }
       touching |= bit;
-      const Vec3 vc_half = p.velocity(i) + cross(p.angular_velocity(i), ri * n) - surface_velocity;
+      const Vec3 vc_half = ki.v_half + cross(ki.w_half, ri * n) - surface_velocity;
       const ContactKinematics c{n, overlap, vc, vc_half, sqrt_mi, window.elastic_overlap, window.dashpot_weight};
       const ContactForce cf = law_.evaluate(c, stretch, spring_dt);
       f += cf.force;
@@ -191,8 +232,9 @@ void Simulation::forces_on_block(std::size_t block, double spring_dt) {
     if (settings_.particle_contacts) {
       for (std::uint32_t q = nl.row_start[i]; q < nl.row_start[i + 1]; ++q) {
         const std::uint32_t j = nl.partner[q];
-        const double dx = p.x[j] - xi.x, dy = p.y[j] - xi.y, dz = p.z[j] - xi.z;
-        const double rj = p.radius[j], rsum = ri + rj;
+        const Placement& pj = placement_[j];
+        const double dx = pj.x - xi.x, dy = pj.y - xi.y, dz = pj.z - xi.z;
+        const double rj = pj.r, rsum = ri + rj;
         const double dist2 = dx * dx + dy * dy + dz * dz, reach = rsum + pair_reach;
         std::uint8_t& active = pair_active_[q];
         if (dist2 >= reach * reach) {
@@ -203,7 +245,8 @@ void Simulation::forces_on_block(std::size_t block, double spring_dt) {
         const Vec3 d{dx, dy, dz};
         const double dist = std::sqrt(dist2);
         const Vec3 n = (1.0 / dist) * d;
-        const Vec3 vc = vi - Vec3{vx_[j], vy_[j], vz_[j]} + cross(ri * wi + rj * Vec3{wx_[j], wy_[j], wz_[j]}, n);
+        const Motion& kj = motion_[j];
+        const Vec3 vc = vi - kj.v_step + cross(ri * wi + rj * kj.w_step, n);
         const double overlap = rsum - dist;
         const ContactWindow window = spring_dt > 0.0 ? contact_window(overlap, dot(vc, n), spring_dt)
                                                      : ContactWindow{std::max(overlap, 0.0), overlap > 0.0 ? 1.0 : 0.0};
@@ -214,20 +257,28 @@ void Simulation::forces_on_block(std::size_t block, double spring_dt) {
           const ContactForce cf =
               law_.opening_or_closing({n, overlap, vc, vc, pair_sqrt_m_eff_[q], window.elastic_overlap, window.dashpot_weight});
           f += cf.force;
-          pair_fx_[q] = cf.force.x; pair_fy_[q] = cf.force.y; pair_fz_[q] = cf.force.z;
-          pair_cx_[q] = pair_cy_[q] = pair_cz_[q] = 0.0;
+          if (scatter_) {
+            reaction_force_[j] -= cf.force;
+            reaction_torque_[j] += rj * Vec3{};
+          } else {
+            pair_force_[q] = {cf.force, {}};
+          }
           active = 2;  // force only, no spring
           tally.dissipated += spring_dt * cf.dissipated_power;
           continue;
         }
-        const Vec3 vc_half = p.velocity(i) - p.velocity(j) + cross(ri * p.angular_velocity(i) + rj * p.angular_velocity(j), n);
+        const Vec3 vc_half = ki.v_half - kj.v_half + cross(ri * ki.w_half + rj * kj.w_half, n);
         const ContactKinematics c{n, overlap, vc, vc_half, pair_sqrt_m_eff_[q], window.elastic_overlap, window.dashpot_weight};
         const ContactForce cf = law_.evaluate(c, nl.stretch[q], spring_dt);
         const Vec3 arm = cross(n, cf.tangential);
         f += cf.force;
         torque += ri * arm;
-        pair_fx_[q] = cf.force.x; pair_fy_[q] = cf.force.y; pair_fz_[q] = cf.force.z;
-        pair_cx_[q] = arm.x; pair_cy_[q] = arm.y; pair_cz_[q] = arm.z;
+        if (scatter_) {
+          reaction_force_[j] -= cf.force;
+          reaction_torque_[j] += rj * arm;
+        } else {
+          pair_force_[q] = {cf.force, arm};
+        }
         active = 1;
         tally.dissipated += spring_dt * cf.dissipated_power;
         tally.stored += cf.stored_energy;
@@ -249,16 +300,25 @@ void Simulation::gather_and_kick_block(std::size_t block, bool gather) {
   const double half_dt = 0.5 * settings_.time_step;
   for (std::size_t j = block * particles_per_block; j < block_end(block); ++j) {
     if (gather) {
-      double fx = p.fx[j], fy = p.fy[j], fz = p.fz[j], tx = p.tx[j], ty = p.ty[j], tz = p.tz[j];
-      const double rj = p.radius[j];
-      for (std::uint32_t k = nl.column_start[j]; k < nl.column_start[j + 1]; ++k) {
-        const std::uint32_t q = nl.column_pair[k];
-        if (!pair_active_[q]) continue;
-        fx -= pair_fx_[q]; fy -= pair_fy_[q]; fz -= pair_fz_[q];
-        tx += rj * pair_cx_[q]; ty += rj * pair_cy_[q]; tz += rj * pair_cz_[q];
+      // The reactions of the pairs in which j is second, summed in increasing order of the first
+      // particle (the order the single-thread scatter adds them in), then j's own forces.
+      Vec3 f, t;
+      if (scatter_) {
+        f = reaction_force_[j];
+        t = reaction_torque_[j];
+        reaction_force_[j] = reaction_torque_[j] = Vec3{};
+      } else {
+        const double rj = p.radius[j];
+        for (std::uint32_t k = nl.column_start[j]; k < nl.column_start[j + 1]; ++k) {
+          const std::uint32_t q = nl.column_pair[k];
+          if (!pair_active_[q]) continue;
+          const PairForce& pf = pair_force_[q];
+          f -= pf.force;
+          t += rj * pf.arm;
+        }
       }
-      p.fx[j] = fx; p.fy[j] = fy; p.fz[j] = fz;
-      p.tx[j] = tx; p.ty[j] = ty; p.tz[j] = tz;
+      p.fx[j] = f.x + p.fx[j]; p.fy[j] = f.y + p.fy[j]; p.fz[j] = f.z + p.fz[j];
+      p.tx[j] = t.x + p.tx[j]; p.ty[j] = t.y + p.ty[j]; p.tz[j] = t.z + p.tz[j];
     }
     if (half_dt > 0.0 && state_.forces_ready) {
       const double a = half_dt * p.inv_mass[j], b = half_dt * p.inv_inertia[j];
@@ -277,9 +337,9 @@ void Simulation::kick_drift_block(std::size_t block) {
     p.vx[i] += a * p.fx[i]; p.vy[i] += a * p.fy[i]; p.vz[i] += a * p.fz[i];
     p.wx[i] += b * p.tx[i]; p.wy[i] += b * p.ty[i]; p.wz[i] += b * p.tz[i];
     p.x[i] += dt * p.vx[i]; p.y[i] += dt * p.vy[i]; p.z[i] += dt * p.vz[i];
-    vx_[i] = p.vx[i] + a * p.fx[i]; vy_[i] = p.vy[i] + a * p.fy[i]; vz_[i] = p.vz[i] + a * p.fz[i];
-    wx_[i] = p.wx[i] + b * p.tx[i]; wy_[i] = p.wy[i] + b * p.ty[i]; wz_[i] = p.wz[i] + b * p.tz[i];
-    speed = std::max(speed, std::abs(vx_[i]) + std::abs(vy_[i]) + std::abs(vz_[i]));
+    const Vec3 v_step{p.vx[i] + a * p.fx[i], p.vy[i] + a * p.fy[i], p.vz[i] + a * p.fz[i]};
+    pack(i, v_step, {p.wx[i] + b * p.tx[i], p.wy[i] + b * p.ty[i], p.wz[i] + b * p.tz[i]});
+    speed = std::max(speed, std::abs(v_step.x) + std::abs(v_step.y) + std::abs(v_step.z));
     const double dx = p.x[i] - state_.reference_x[i], dy = p.y[i] - state_.reference_y[i],
                  dz = p.z[i] - state_.reference_z[i];
     max_d2 = std::max(max_d2, dx * dx + dy * dy + dz * dz);
@@ -289,7 +349,6 @@ void Simulation::kick_drift_block(std::size_t block) {
 }
 
 void Simulation::compute_forces(double spring_dt) {
-  const std::size_t blocks = tallies_.size();
   const double t = state_.time;
   walls_now_.clear();
   for (const PlaneWall& w : walls_) {
@@ -300,8 +359,8 @@ void Simulation::compute_forces(double spring_dt) {
   }
   speed_bound_ = 0.0;
   for (const auto& tally : tallies_) speed_bound_ = std::max(speed_bound_, tally.speed_bound);
-  team_->for_each_block(blocks, [&](std::size_t b) { forces_on_block(b, spring_dt); });
-  team_->for_each_block(blocks, [&](std::size_t b) { gather_and_kick_block(b, settings_.particle_contacts); });
+  for_each_block([&](std::size_t b) { forces_on_block(b, spring_dt); });
+  for_each_block([&](std::size_t b) { gather_and_kick_block(b, settings_.particle_contacts); });
   double max_overlap = 0.0, stored = 0.0;
   long long contacts = 0;
   for (const auto& tally : tallies_) {
@@ -320,7 +379,7 @@ void Simulation::compute_forces(double spring_dt) {
 void Simulation::advance(long long steps) {
   if (!state_.forces_ready) {
     const Particles& p = state_.particles;
-    vx_ = p.vx; vy_ = p.vy; vz_ = p.vz; wx_ = p.wx; wy_ = p.wy; wz_ = p.wz;
+    for (std::size_t i = 0; i < p.size(); ++i) pack(i, p.velocity(i), p.angular_velocity(i));
     for (std::size_t b = 0; b < tallies_.size(); ++b) {
       for (std::size_t i = b * particles_per_block; i < block_end(b); ++i) {
         tallies_[b].speed_bound = std::max(tallies_[b].speed_bound, std::abs(p.vx[i]) + std::abs(p.vy[i]) + std::abs(p.vz[i]));
@@ -329,10 +388,9 @@ void Simulation::advance(long long steps) {
     compute_forces(0.0);
     state_.forces_ready = true;
   }
-  const std::size_t blocks = tallies_.size();
   const double half_skin2 = 0.25 * settings_.skin * settings_.skin;
   for (long long k = 0; k < steps; ++k) {
-    team_->for_each_block(blocks, [&](std::size_t b) { kick_drift_block(b); });
+    for_each_block([&](std::size_t b) { kick_drift_block(b); });
     ++state_.steps;
     state_.time = static_cast<double>(state_.steps) * settings_.time_step;
     if (settings_.particle_contacts) {

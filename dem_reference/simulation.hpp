@@ -16,6 +16,7 @@
 // the largest overlap and the contact count.
 #pragma once
 
+#include "common/units.hpp"
 #include "common/worker_team.hpp"
 #include "dem_reference/contact_law.hpp"
 #include "dem_reference/flexible_plate.hpp"
@@ -31,7 +32,7 @@ namespace nvs::dem {
 
 struct EngineSettings {
   double time_step = 0.0;                        // s
-  Vec3 gravity{0.0, 0.0, -9.81};                 // m/s^2, in the lab frame
+  Vec3 gravity{0.0, 0.0, -gravity_acceleration};                 // m/s^2, in the lab frame
   bool particle_contacts = true;                 // false: no neighbour search at all
   double skin = 0.0;                             // m, Verlet skin
   double overlap_limit = 0.05;                   // largest admissible overlap / smaller diameter
@@ -56,8 +57,8 @@ struct EnergyBudget {
 struct EngineState {
   Particles particles;
   NeighbourList neighbours;
-  std::vector<Vec3> wall_stretch;  // per particle and surface (walls, then the plate)
-  std::vector<double> reference_x, reference_y, reference_z;  // positions at the last list build
+  aligned_vector<Vec3> wall_stretch;  // per particle and surface (walls, then the plate)
+  aligned_vector<double> reference_x, reference_y, reference_z;  // positions at the last list build
   double time = 0.0;
   long long steps = 0;
   long long neighbour_builds = 0;
@@ -107,6 +108,14 @@ class Simulation {
     double speed_bound = 0.0;  // |v|_1
   };
   void sync_contact_flags();
+  void split_blocks();
+  template <class Task>
+  void for_each_block(const Task& task) {
+    team_->for_each_block(segments_.size() - 1, [&](std::size_t t) {
+      for (std::size_t b = segments_[t]; b < segments_[t + 1]; ++b) task(b);
+    });
+  }
+  std::vector<std::size_t> segments_;  // thread t runs blocks [segments_[t], segments_[t + 1])
 
   std::vector<PlaneWall> walls_;
   std::vector<SurfaceNow> walls_now_;
@@ -115,18 +124,40 @@ class Simulation {
   // particle touched in the last step: only these springs need resetting and gathering.
   std::vector<std::uint8_t> pair_active_;
   std::vector<double> pair_sqrt_m_eff_;  // sqrt(m_i m_j / (m_i + m_j)) of each listed pair
-  std::vector<std::uint32_t> wall_active_;
+  aligned_vector<std::uint32_t> wall_active_;
   std::optional<FlexiblePlate> plate_;
   SpringDashpotLaw law_;
   EngineSettings settings_;
   EngineState state_;
   std::vector<BlockTally> tallies_;
-  std::vector<double> vx_, vy_, vz_, wx_, wy_, wz_;  // predicted velocities at the force evaluation
-  std::vector<double> pair_fx_, pair_fy_, pair_fz_, pair_cx_, pair_cy_, pair_cz_;
+  // Each particle packed for the force loop by the drift, so that a neighbour's data is two cache
+  // lines: where it is, and its velocities predicted at the step (for the dashpots) and at the half
+  // step (for the tangential spring's stretch).
+  struct alignas(32) Placement {
+    double x, y, z, r;
+  };
+  struct alignas(32) Motion {
+    Vec3 v_step, w_step, v_half, w_half;
+  };
+  void pack(std::size_t i, const Vec3& v_step, const Vec3& w_step);
+  template <class T>
+  static void permute_packed(aligned_vector<T>& values, const std::vector<std::uint32_t>& order);
+  aligned_vector<Placement> placement_;
+  aligned_vector<Motion> motion_;
+  // Each listed pair's force on its first particle and n x F_t (the torque per radius), read back by
+  // the second particle's gather.
+  struct PairForce {
+    Vec3 force, arm;
+  };
+  std::vector<PairForce> pair_force_;
+  // On one thread the pair loop adds each reaction to the second particle at once, while its data
+  // is in cache, in the order the gather would (so the result is the same bit for bit).
+  bool scatter_ = false;
+  aligned_vector<Vec3> reaction_force_, reaction_torque_;
   std::unique_ptr<WorkerTeam> team_;
 };
 
 // Number of particles per block of the force loop (fixed: it sets the summation order).
-inline constexpr std::size_t particles_per_block = 256;
+inline constexpr std::size_t particles_per_block = 64;
 
 }  // namespace nvs::dem

@@ -15,6 +15,10 @@ namespace nvs::dem {
 struct CundallStrackTangential {
   double k_t = 0.0;  // N/m
   double mu = 0.0;
+  double inv_k_t = 0.0;  // 1 / k_t (0 when k_t = 0)
+
+  CundallStrackTangential(double stiffness, double friction)
+      : k_t(stiffness), mu(friction), inv_k_t(stiffness > 0.0 ? 1.0 / stiffness : 0.0) {}
 
   struct Result {
     Vec3 force;
@@ -28,16 +32,25 @@ struct CundallStrackTangential {
     stretch += dt * stretching;
     const double length2_before = norm_squared(stretch);
     if (length2_before > 0.0) {
-      stretch -= dot(stretch, normal) * normal;
-      const double length2_after = norm_squared(stretch);
-      if (length2_after > 0.0) stretch *= std::sqrt(length2_before / length2_after);
+      // Projecting out the normal part s = xi.n shortens xi by the factor sqrt(1 - x), x = s^2/|xi|^2;
+      // the contact turns little in a step (x ~ (omega dt)^2), where the series of 1/sqrt(1 - x)
+      // to x^2 is exact to rounding (x < 1e-5 leaves ~x^3 < 1e-15).
+      constexpr double series_limit = 1e-5;
+      const double s_n = dot(stretch, normal);
+      const double x = s_n * s_n / length2_before;
+      stretch -= s_n * normal;
+      if (x < series_limit) {
+        stretch *= 1.0 + x * (0.5 + 0.375 * x);
+      } else if (x < 1.0) {
+        stretch *= 1.0 / std::sqrt(1.0 - x);
+      }
     }
     Vec3 f = -(k_t * stretch + eta_t * v_t);
     const double limit = mu * std::abs(normal_force);
     const double magnitude2 = norm_squared(f);
     if (magnitude2 > limit * limit) {
       f *= limit / std::sqrt(magnitude2);
-      stretch = k_t > 0.0 ? -(1.0 / k_t) * (f + eta_t * v_t) : Vec3{};
+      stretch = -inv_k_t * (f + eta_t * v_t);
       return {f, -dot(f, v_t), 0.5 * k_t * norm_squared(stretch)};
     }
     return {f, eta_t * norm_squared(v_t), 0.5 * k_t * norm_squared(stretch)};

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs, from Debian 12's packages, exactly what the nvs build, tests and figures need.
 # A no-op when everything is present: it asks apt only for the packages that are missing.
-# With --bench it adds what the benchmarks compare against (python3-scipy for the SciPy baseline).
+# With --bench it adds what the benchmarks compare against (python3-scipy for the SciPy baseline,
+# LAMMPS and an MPI launcher for bench/dem-vs-lammps).
 set -euo pipefail
 
 packages=(
@@ -17,7 +18,11 @@ packages=(
   gnuplot-nox         # figures (PNG via pngcairo, SVG)
 )
 if [ "${1:-}" = "--bench" ]; then
-  packages+=(python3-scipy)
+  packages+=(
+    python3-scipy  # bench/scipy_baseline.py
+    lammps         # lmp with the GRANULAR package (pair gran/hooke/history), bench/dem-vs-lammps
+    openmpi-bin    # mpirun for its 2-rank LAMMPS run (lammps pulls it in; the script calls it directly)
+  )
 fi
 
 missing=()

@@ -120,7 +120,7 @@ TEST_CASE("flexible plate: self-weight bending equals plate_mechanics' Navier se
   const plate::Plate body{0.62, 0.62, 1e-3, steel.E, steel.nu, steel.rho, 0.0, plate::PlateKind::plate};
   FlexiblePlate surface;
   surface.bending = self_weight_bending(body, gravity_acceleration, 1e-9);
-  for (const auto [x, y] : {std::pair{0.31, 0.31}, std::pair{0.1, 0.45}, std::pair{0.05, 0.05}}) {
+  for (const auto& [x, y] : {std::pair{0.31, 0.31}, std::pair{0.1, 0.45}, std::pair{0.05, 0.05}}) {
     const double w = plate::self_weight_deflection(body, x, y, 1e-12).w;
     CHECK(-surface.at(x, y, 0.0).height == Approx(w).epsilon(1e-6));
   }
@@ -155,4 +155,18 @@ TEST_CASE("vibrating box: the box frame and the lab frame give the same motion",
   const double box_z = scene(false).box->motion.displacement(lab->time()).z;
   CHECK(lab->particles().z[0] - box_z == Approx(frame->particles().z[0]).margin(2e-5));
   CHECK(lab->particles().x[0] == Approx(frame->particles().x[0]).margin(2e-5));
+}
+
+TEST_CASE("chladni-gravity: beads on the resonating plate follow the averaged theory", "[dem][validation][chladni]") {
+  // 3 x 3 beads of thesis Fig. 6.5's setup (2 x 2 mode, 62 cm, 50 Hz, Gamma = 0.91) for 2 s: the DEM
+  // positions agree with chladni_theory's cycle-averaged prediction to a few per cent of the
+  // displacement (0.7 % for 15 x 15 beads over 5 s, docs/dem.md).
+  validation::ChladniGravityOptions o;
+  o.grid = 3;
+  o.t_end = 2.0;
+  const auto r = validation::validate_chladni_gravity(o);
+  INFO("rms " << r.rms_error_m << " m of a mean displacement " << r.mean_displacement_m << " m");
+  CHECK(r.rms_error_m < 0.05 * r.mean_displacement_m);
+  CHECK(r.mean_displacement_m > 1e-3);
+  CHECK(r.max_overlap_fraction < 0.05);
 }

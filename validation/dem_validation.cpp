@@ -2,6 +2,7 @@
 
 #include "chladni_theory/trajectory_prediction.hpp"
 #include "common/random_streams.hpp"
+#include "common/units.hpp"
 #include "dem_reference/scene.hpp"
 #include "dem_reference/vtk_output.hpp"
 
@@ -18,7 +19,6 @@ using dem::Vec3;
 constexpr double glass_density = 2500.0;  // kg/m^3
 constexpr double bead_diameter = 1e-3;    // m
 constexpr double impact_speed = 1.0;      // m/s, relative
-constexpr double standard_gravity = 9.81; // m/s^2
 constexpr int restitution_phases = 16;   // contact openings spread over one time step
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -117,10 +117,10 @@ RollingResult validate_rolling(double angle_deg, double steps_per_contact) {
   const double theta = angle_deg * std::numbers::pi / 180.0;
   RollingResult r;
   r.angle_deg = angle_deg;
-  r.a_theory = 5.0 / 7.0 * standard_gravity * std::sin(theta);
+  r.a_theory = 5.0 / 7.0 * gravity_acceleration * std::sin(theta);
   dem::Scene s = impact_scene(0.5, 0.5, 0.5, steps_per_contact);
   // The incline is the plane z = 0 with gravity tilted by theta: down-slope is +x.
-  s.gravity = {standard_gravity * std::sin(theta), 0.0, -standard_gravity * std::cos(theta)};
+  s.gravity = {gravity_acceleration * std::sin(theta), 0.0, -gravity_acceleration * std::cos(theta)};
   s.planes = {{{0, 0, 0}, {0, 0, 1}, {}}};
   const double m = glass_density * std::numbers::pi / 6.0 * std::pow(bead_diameter, 3);
   dem::DerivedParameters d;
@@ -129,7 +129,7 @@ RollingResult validate_rolling(double angle_deg, double steps_per_contact) {
     probe.particles = {{{0, 0, 0.5 * bead_diameter}, {}, {}, bead_diameter}};
     dem::build_simulation(probe, 1, &d);
   }
-  const double resting_overlap = m * standard_gravity * std::cos(theta) / d.contact.k_n;
+  const double resting_overlap = m * gravity_acceleration * std::cos(theta) / d.contact.k_n;
   s.particles = {{{0, 0, 0.5 * bead_diameter - resting_overlap}, {}, {}, bead_diameter}};
   auto sim = dem::build_simulation(s, 1, &d);
   // Let the tangential spring's start-up oscillation decay (e_t = 0.5 halves it per contact time).
@@ -156,7 +156,7 @@ EnergyResult validate_energy(long long steps, std::size_t particles, double step
   const double spacing = 1.02 * bead_diameter;
   const double height = 1.3 * layers * spacing * static_cast<double>(side_count) / std::floor(side / spacing);
   dem::Scene settle = impact_scene(0.3, 0.3, 0.5, steps_per_contact);
-  settle.gravity = {0.0, 0.0, -standard_gravity};
+  settle.gravity = {0.0, 0.0, -gravity_acceleration};
   settle.box = dem::BoxSpec{{0, 0, 0}, {side, side, height}, false, {}, false};
   settle.fill = dem::FillSpec{particles, bead_diameter, 0.0, 2.0, {0, 0, 0}, {side, side, height}, {spacing, spacing, spacing}, 0.5, pour_speed, 7};
   dem::DerivedParameters d;
@@ -215,7 +215,7 @@ ChladniGravityResult validate_chladni_gravity(const ChladniGravityOptions& o) {
   // Start each bead at rest in its static equilibrium overlap, so no bounce is started.
   {
     dem::Scene rest = s;
-    const double overlap = m * standard_gravity / d.contact.k_n;
+    const double overlap = m * gravity_acceleration / d.contact.k_n;
     for (auto& p : rest.particles) p.position.z -= overlap;
     sim = dem::build_simulation(rest, o.threads, &d);
   }
@@ -231,6 +231,7 @@ ChladniGravityResult validate_chladni_gravity(const ChladniGravityOptions& o) {
   chladni::PredictOptions po;
   po.t_end = o.t_end;
   po.threads = o.threads;
+  if (o.full_theory) po.method = chladni::PredictMethod::full;
   const auto prediction = chladni::predict_positions(mode, starts, po);
   r.theory_time_s = seconds_since(t1);
 

@@ -50,6 +50,7 @@ struct ChladniGravityOptions {
   double steps_per_contact = 50.0;
   double impact_speed = 1.0;      // m/s: sets k_n with a 5 % largest overlap
   unsigned threads = 1;
+  bool full_theory = false;       // compare with the un-averaged small-slope equations instead
 };
 struct ChladniGravityPoint {
   double x0, y0, x_dem, y_dem, x_theory, y_theory;
