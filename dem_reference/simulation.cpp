@@ -105,14 +105,19 @@ void Simulation::pack(std::size_t i, const Vec3& v_step, const Vec3& w_step) {
 }
 
 void Simulation::split_blocks() {
-  // Contiguous runs of blocks of about equal work (a particle plus its listed pairs), one per
-  // thread: a thread then mostly reads neighbours it wrote itself, instead of taking them from the
-  // other core's cache (interleaved blocks ran two threads at the speed of one, measured).
+  // Contiguous runs of blocks of about equal work, one per thread: a thread then mostly reads
+  // neighbours it wrote itself, instead of taking them from the other core's cache (interleaved
+  // blocks ran two threads at the speed of one, measured). A block's work is counted as its
+  // particles, a quarter of its listed pairs (a distance test each) and four times the contacts it
+  // had at the last step (the contact law); the weights only move work between threads, never
+  // change a result.
+  constexpr double pair_weight = 0.25, contact_weight = 4.0;
   const NeighbourList& nl = state_.neighbours;
   const std::size_t blocks = tallies_.size(), threads = team_->size();
   auto work = [&](std::size_t b) {
     const std::size_t first = b * particles_per_block, last = block_end(b);
-    return static_cast<double>(last - first) + (nl.row_start.size() > last ? nl.row_start[last] - nl.row_start[first] : 0.0);
+    const double pairs = nl.row_start.size() > last ? nl.row_start[last] - nl.row_start[first] : 0.0;
+    return static_cast<double>(last - first) + pair_weight * pairs + contact_weight * static_cast<double>(tallies_[b].contacts);
   };
   double total = 0.0;
   for (std::size_t b = 0; b < blocks; ++b) total += work(b);
