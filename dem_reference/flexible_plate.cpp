@@ -24,6 +24,15 @@ SurfacePoint FlexiblePlate::at(double x, double y, double t) const {
   return p;
 }
 
+double FlexiblePlate::highest() const { return z0 + std::abs(amplitude); }
+
+double FlexiblePlate::steepest_slope() const {
+  constexpr double pi = std::numbers::pi;
+  double slope = std::abs(amplitude) * pi * std::hypot(k / Lx, l / Ly);
+  for (const auto& term : bending) slope += std::abs(term.coefficient) * pi * std::hypot(term.m / Lx, term.n / Ly);
+  return slope;
+}
+
 std::vector<FlexiblePlate::BendingTerm> self_weight_bending(const plate::Plate& plate, double gravity,
                                                             double relative_cutoff) {
   constexpr double pi = std::numbers::pi;

@@ -40,6 +40,10 @@ struct FlexiblePlate {
 
   bool covers(double x, double y) const { return x >= 0.0 && x <= Lx && y >= 0.0 && y <= Ly; }
   SurfacePoint at(double x, double y, double t) const;
+  // Bounds over the plate and all times: the highest point z0 + |a| (the bending sags) and the
+  // steepest slope |grad z_s|.
+  double highest() const;
+  double steepest_slope() const;
 };
 
 // The Navier series of the plate's self-weight deflection (load rho g h), odd m, n, keeping every

@@ -30,6 +30,7 @@ Simulation::Simulation(Particles particles, std::vector<PlaneWall> walls, std::o
   scatter_ = team_->size() == 1;
   reaction_force_.assign(n, Vec3{});
   reaction_torque_.assign(n, Vec3{});
+  if (plate_) plate_secant_ = std::sqrt(1.0 + std::pow(plate_->steepest_slope(), 2));
   if (settings_.particle_contacts) {
     rebuild_neighbours();
   } else {
@@ -221,10 +222,11 @@ void Simulation::forces_on_block(std::size_t block, double spring_dt) {
       touch_surface(w, wall.inward, overlap, wall.velocity);
     }
     if (plate_) {
-      // The plate is nowhere above z0 + a (its self-weight bending sags).
-      const double highest = plate_->z0 + std::abs(plate_->amplitude);
+      // A bead this high cannot touch in this step: its gap along the local normal,
+      // (z - z_s) cos(theta), exceeds R plus half a step's travel wherever it is. The test only saves
+      // the plate's evaluation; it never changes a force.
       const double reach = 0.5 * spring_dt * (speed_bound_ + std::abs(plate_->amplitude * plate_->omega));
-      if (!plate_->covers(xi.x, xi.y) || xi.z - ri - highest >= reach) {
+      if (!plate_->covers(xi.x, xi.y) || xi.z - plate_->highest() >= (ri + reach) * plate_secant_) {
         untouch(walls_.size());
       } else {
         const SurfacePoint sp = plate_->at(xi.x, xi.y, t);

@@ -119,6 +119,7 @@ class Simulation {
 
   std::vector<PlaneWall> walls_;
   std::vector<SurfaceNow> walls_now_;
+  double plate_secant_ = 1.0;  // bound on 1 / cos(theta) of the plate's normal
   double speed_bound_ = 0.0;
   // Whether a pair had a force (1: contact, 2: opening or closing, 0: none) and which surfaces a
   // particle touched in the last step: only these springs need resetting and gathering.
