@@ -26,7 +26,6 @@ struct ContactKinematics {
 struct ContactForce {
   Vec3 force;                    // on the particle; the partner feels -force
   Vec3 tangential;               // tangential part of force
-  double normal_magnitude = 0.0; // |F_n|
   double dissipated_power = 0.0; // by the dashpots and by sliding (W)
   double stored_energy = 0.0;    // in the normal and tangential springs (J)
 };

@@ -30,7 +30,7 @@ struct ContactLaw {
     const Vec3 stretching = c.displacement_velocity - dot(c.displacement_velocity, c.normal) * c.normal;
     const auto t = tangential.force(stretch, c.normal, v_t, stretching, c.dashpot_weight * damping.tangential(c.sqrt_m_eff),
                                     f_n, dt);
-    return {t.force - f_n * c.normal, t.force, std::abs(f_n), eta_n * v_n * v_n + t.dissipated_power,
+    return {t.force - f_n * c.normal, t.force, eta_n * v_n * v_n + t.dissipated_power,
             normal.energy(c.overlap) + t.stored_energy};
   }
 
@@ -40,7 +40,7 @@ struct ContactLaw {
     const double v_n = dot(c.contact_velocity, c.normal);
     const double eta_n = c.dashpot_weight * damping.normal(c.sqrt_m_eff);
     const double f_n = normal.force(c.elastic_overlap) + eta_n * v_n;
-    return {-f_n * c.normal, {}, std::abs(f_n), eta_n * v_n * v_n, 0.0};
+    return {-f_n * c.normal, {}, eta_n * v_n * v_n, 0.0};
   }
 };
 

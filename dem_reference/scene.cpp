@@ -129,7 +129,6 @@ std::unique_ptr<Simulation> build_simulation(const Scene& s, unsigned threads, D
   settings.gravity = s.gravity;
   settings.particle_contacts = s.particle_contacts;
   settings.skin = d.skin;
-  settings.overlap_limit = s.overlap_limit;
   settings.threads = threads;
   if (s.box) {
     for (auto& w : box_walls(s.box->lower, s.box->upper, s.box->open_top, s.box->motion)) walls.push_back(w);

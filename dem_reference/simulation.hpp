@@ -35,7 +35,6 @@ struct EngineSettings {
   Vec3 gravity{0.0, 0.0, -gravity_acceleration};                 // m/s^2, in the lab frame
   bool particle_contacts = true;                 // false: no neighbour search at all
   double skin = 0.0;                             // m, Verlet skin
-  double overlap_limit = 0.05;                   // largest admissible overlap / smaller diameter
   std::optional<SinusoidalMotion> frame_motion;  // set: integrate in the frame of a box moving so
   unsigned threads = 1;
 };
