@@ -3,9 +3,13 @@
 #include <CGAL/Apollonius_graph_2.h>
 #include <CGAL/Apollonius_graph_filtered_traits_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Spatial_sort_traits_adapter_2.h>
+#include <CGAL/property_map.h>
+#include <CGAL/spatial_sort.h>
 
 #include <algorithm>
-#include <map>
+#include <functional>
+#include <unordered_map>
 #include <utility>
 
 namespace nvs::coarsen2d {
@@ -15,6 +19,14 @@ namespace {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Traits = CGAL::Apollonius_graph_filtered_traits_2<Kernel>;
 using Graph = CGAL::Apollonius_graph_2<Traits>;
+
+// Apexes are distinct (validate_cones), so a site's position names it.
+struct PositionHash {
+  std::size_t operator()(const std::pair<double, double>& p) const noexcept {
+    const std::size_t a = std::hash<double>{}(p.first), b = std::hash<double>{}(p.second);
+    return a ^ (b + 0x9e3779b97f4a7c15ULL + (a << 6) + (a >> 2));
+  }
+};
 
 // Below this many visible sites CGAL's graph has dimension < 2; every pair is then a candidate.
 constexpr std::size_t all_pairs_limit = 3;
@@ -27,9 +39,21 @@ NeighbourGraph apollonius_neighbours(const std::vector<WeightedSite>& sites) {
   result.neighbours.assign(n, {});
   result.hidden.assign(n, true);
   Graph graph;
-  std::map<std::pair<double, double>, int> index_of;
-  for (std::size_t i = 0; i < n; ++i) {
-    graph.insert(Traits::Site_2(Traits::Point_2(sites[i].x, sites[i].y), sites[i].weight));
+  std::unordered_map<std::pair<double, double>, int, PositionHash> index_of;
+  index_of.reserve(n);
+  // Inserted along a space-filling curve, each next to the last: CGAL's search for the site's
+  // place then starts beside it.
+  std::vector<Kernel::Point_2> points;
+  points.reserve(n);
+  for (const WeightedSite& site : sites) points.emplace_back(site.x, site.y);
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  const auto point_of = CGAL::make_property_map(points);
+  CGAL::spatial_sort(order.begin(), order.end(), CGAL::Spatial_sort_traits_adapter_2<Kernel, decltype(point_of)>(point_of));
+  Graph::Vertex_handle near;
+  for (const std::size_t i : order) {
+    const Graph::Vertex_handle v = graph.insert(Traits::Site_2(points[i], sites[i].weight), near);
+    if (v != Graph::Vertex_handle()) near = v;
     index_of.emplace(std::pair{sites[i].x, sites[i].y}, static_cast<int>(i));
   }
   std::vector<int> visible;

@@ -16,6 +16,7 @@ namespace nvs::coarsen2d {
 
 struct BoundaryCurve {
   double P = 0.0, Q = 0.0, R = 0.0, phi = 0.0;
+  double cos_phi = 1.0, sin_phi = 0.0;
   int neighbour = -1;  // site index of the neighbour, or -1 for a wall
   double delta = 0.0;  // w_j - w_i (neighbours only)
 

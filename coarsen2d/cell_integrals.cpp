@@ -66,7 +66,7 @@ std::vector<Site> sites_of(const std::vector<Cone>& cones, const ConeModel& mode
 struct RationalCurve {
   double P, Q, R, cos_phi, sin_phi;
 
-  explicit RationalCurve(const BoundaryCurve& c) : P(c.P), Q(c.Q), R(c.R), cos_phi(std::cos(c.phi)), sin_phi(std::sin(c.phi)) {}
+  explicit RationalCurve(const BoundaryCurve& c) : P(c.P), Q(c.Q), R(c.R), cos_phi(c.cos_phi), sin_phi(c.sin_phi) {}
 
   struct Point {
     double rho, cos_theta, sin_theta, dtheta_dt;
@@ -84,11 +84,11 @@ struct RationalCurve {
 // integrands to relative `tolerance`. They are rational in t with poles (of order up to 4) at
 // t = +-t_pole, where the curve's denominator vanishes; the rule's error on an interval falls like
 // r^(-2n), r the Bernstein-ellipse parameter of the pole seen from that interval. Intervals are halved
-// until r reaches tolerance^(-1/(2n)): no function is evaluated to decide.
-std::vector<std::pair<double, double>> smooth_partition(const RationalCurve& curve, double a, double b, int points,
-                                                        double tolerance) {
+// until r reaches tolerance^(-1/(2n)): no function is evaluated to decide. (Walls are integrated in
+// closed form, integrate_wall_piece.)
+// `needed` = tolerance^(-1/(2n)).
+std::vector<std::pair<double, double>> smooth_partition(const RationalCurve& curve, double a, double b, double needed) {
   const double t_pole = std::sqrt((curve.R + curve.Q) / (curve.Q - curve.R));
-  const double needed = std::pow(tolerance, -0.5 / points);
   auto resolved = [&](double lo, double hi) {
     for (double pole : {t_pole, -t_pole}) {
       const double z = std::abs((2.0 * pole - lo - hi) / (hi - lo));
@@ -153,34 +153,92 @@ CellBoundary boundary_of(int i, const std::vector<Site>& sites, const std::vecto
   return b;
 }
 
+// The integrals of one piece of wall in closed form: on a wall at distance P, rho = P / cos(psi),
+// psi = theta - phi, so with T = tan(psi), S = sec(psi), G = asinh(tan(psi)) (d/dpsi: S^2, S T, S)
+//     int rho^2 = P^2 T,   int rho^3 = P^3 (S T + G) / 2,
+//     int rho^2 (cos, sin)(theta) = P^2 (cos(phi) G - sin(phi) S, sin(phi) G + cos(phi) S).
+// Below the floor the material is that of the floor circle, rho = w: int (1, cos, sin) in theta.
+// A wall through the apex (P = 0) bounds nothing.
+void integrate_wall_piece(const BoundaryCurve& wall, double theta0, double theta1, bool below_floor, double h, double w,
+                          double s, CellIntegrals& cell) {
+  if (!(wall.P > 0.0)) return;
+  auto antiderivatives = [&](double psi) {
+    const double t = std::tan(psi), sec = std::sqrt(1.0 + t * t), g = std::asinh(t);
+    return std::array<double, 4>{t, 0.5 * (sec * t + g), wall.cos_phi * g - wall.sin_phi * sec, wall.sin_phi * g + wall.cos_phi * sec};
+  };
+  const double psi0 = relative_angle(theta0, wall.phi);
+  const auto lo = antiderivatives(psi0), hi = antiderivatives(psi0 + (theta1 - theta0));
+  const double P2 = wall.P * wall.P;
+  const double J2 = P2 * (hi[0] - lo[0]), J3 = P2 * wall.P * (hi[1] - lo[1]);
+  const double Jc = P2 * (hi[2] - lo[2]), Js = P2 * (hi[3] - lo[3]);
+  cell.area += 0.5 * J2;
+  cell.Ic += Jc;
+  cell.Is += Js;
+  cell.I3 += J3;
+  cell.volume += 0.5 * h * J2 - s * J3 / 3.0;
+  if (below_floor) {
+    const double span = theta1 - theta0, w2 = w * w;
+    const double floor_c = std::sin(theta1) - std::sin(theta0), floor_s = std::cos(theta0) - std::cos(theta1);
+    cell.material += (0.5 * h * w2 - s * w2 * w / 3.0) * span;
+    cell.dM_dh_self += 0.5 * w2 * span;
+    cell.dM_dc_self[0] += 0.5 * s * w2 * floor_c;
+    cell.dM_dc_self[1] += 0.5 * s * w2 * floor_s;
+  } else {
+    cell.material += 0.5 * h * J2 - s * J3 / 3.0;
+    cell.dM_dh_self += 0.5 * J2;
+    cell.dM_dc_self[0] += 0.5 * s * Jc;
+    cell.dM_dc_self[1] += 0.5 * s * Js;
+  }
+}
+
+// The derivatives of cell i with respect to one neighbouring heap, gathered over its arcs (a cell
+// has a handful of neighbours: a linear search beats a map).
+struct NeighbourTerms {
+  int heap;
+  double dM_dh;
+  std::array<double, 2> dM_dc;
+  std::array<double, 3> dI_dh;
+};
+
+NeighbourTerms& terms_of(std::vector<NeighbourTerms>& all, int heap) {
+  for (NeighbourTerms& t : all) {
+    if (t.heap == heap) return t;
+  }
+  return all.emplace_back(NeighbourTerms{heap, 0.0, {}, {}});
+}
+
 void integrate_cell(int i, const std::vector<Site>& sites, const std::vector<int>& candidates, const ConeModel& model,
-                    const GaussLegendre& rule, double quadrature_tolerance, CellIntegrals& cell) {
+                    const GaussLegendre& rule, double partition_radius, CellIntegrals& cell) {
   const Site& me = sites[static_cast<std::size_t>(i)];
   const double s = model.tan_alpha, w = me.h / s;
   const auto [curves, arcs] = boundary_of(i, sites, candidates, model);
-  std::map<int, double> neighbour_derivative;
-  std::map<int, std::array<double, 2>> neighbour_position_derivative;
-  std::map<int, std::array<double, 3>> neighbour_moment_derivative;
+  std::vector<NeighbourTerms> neighbour_terms;
   const auto& nodes = rule.nodes();
   const auto& weights = rule.weights();
+  std::vector<double> cuts;
   for (const Arc& arc : arcs) {
     const BoundaryCurve& curve = curves[static_cast<std::size_t>(arc.curve)];
-    std::vector<double> cuts{arc.theta0};
+    cuts.assign(1, arc.theta0);
     for (double t : radius_crossings(curve, w, arc.theta0, arc.theta1)) cuts.push_back(t);
     cuts.push_back(arc.theta1);
     const int owner = curve.neighbour >= 0 ? sites[static_cast<std::size_t>(curve.neighbour)].owner : -1;
     if (owner >= 0) cell.neighbours.push_back(owner);
     const RationalCurve rational(curve);
+    const double dx = curve.Q * curve.cos_phi, dy = curve.Q * curve.sin_phi;
     for (std::size_t piece = 0; piece + 1 < cuts.size(); ++piece) {
       const bool below_floor = curve.rho(0.5 * (cuts[piece] + cuts[piece + 1])) > w;  // the cone is under the floor
+      if (owner < 0) {
+        integrate_wall_piece(curve, cuts[piece], cuts[piece + 1], below_floor, me.h, w, s, cell);
+        continue;
+      }
+      NeighbourTerms& terms = terms_of(neighbour_terms, owner);
       const double psi0 = relative_angle(cuts[piece], curve.phi), psi1 = psi0 + (cuts[piece + 1] - cuts[piece]);
       const double t0 = std::tan(0.5 * psi0), t1 = std::tan(0.5 * psi1);
-      for (const auto& [a, b] : smooth_partition(rational, t0, t1, static_cast<int>(nodes.size()), quadrature_tolerance)) {
+      for (const auto& [a, b] : smooth_partition(rational, t0, t1, partition_radius)) {
         const double half = 0.5 * (b - a), centre = 0.5 * (a + b);
         double boundary_term = 0.0;
         std::array<double, 2> own_shift{}, neighbour_shift{};  // int (boundary term) u, int (boundary term) e_j
         std::array<double, 3> moment_shift{};                  // d(Ic, Is, I3)/dh_i from the moving boundary
-        const double dx = curve.Q * std::cos(curve.phi), dy = curve.Q * std::sin(curve.phi);
         for (std::size_t q = 0; q < nodes.size(); ++q) {
           const auto p = rational.at(centre + half * nodes[q]);
           const double weight = half * weights[q] * p.dtheta_dt;
@@ -195,13 +253,11 @@ void integrate_cell(int i, const std::vector<Site>& sites, const std::vector<int
           cell.dM_dh_self += weight * 0.5 * capped * capped;
           cell.dM_dc_self[0] += weight * 0.5 * s * capped * capped * p.cos_theta;
           cell.dM_dc_self[1] += weight * 0.5 * s * capped * capped * p.sin_theta;
-          if (owner >= 0) {
-            const double drho_dh = weight * rho * (rho + curve.delta) / (s * curve.P);
-            moment_shift[0] += drho_dh * 2.0 * rho * p.cos_theta;
-            moment_shift[1] += drho_dh * 2.0 * rho * p.sin_theta;
-            moment_shift[2] += drho_dh * 3.0 * rho2;
-          }
-          if (owner >= 0 && !below_floor) {
+          const double drho_dh = weight * rho * (rho + curve.delta) / (s * curve.P);
+          moment_shift[0] += drho_dh * 2.0 * rho * p.cos_theta;
+          moment_shift[1] += drho_dh * 2.0 * rho * p.sin_theta;
+          moment_shift[2] += drho_dh * 3.0 * rho2;
+          if (!below_floor) {
             const double shift = weight * (me.h - s * rho) * rho2 * (rho + curve.delta) / (s * curve.P);
             boundary_term += shift;
             own_shift[0] += shift * p.cos_theta;
@@ -210,40 +266,29 @@ void integrate_cell(int i, const std::vector<Site>& sites, const std::vector<int
             neighbour_shift[1] += shift * (rho * p.sin_theta - dy) / (rho + curve.delta);
           }
         }
-        if (owner >= 0) {
-          cell.dM_dh_self += boundary_term;
-          neighbour_derivative[owner] -= boundary_term;
-          auto& to_neighbour = neighbour_position_derivative[owner];
-          for (int k = 0; k < 2; ++k) {
-            cell.dM_dc_self[k] += s * own_shift[k];
-            to_neighbour[k] -= s * neighbour_shift[k];
-          }
-          auto& moments = neighbour_moment_derivative[owner];
-          for (int k = 0; k < 3; ++k) {
-            cell.dI_dh_self[k] += moment_shift[k];
-            moments[k] -= moment_shift[k];
-          }
+        cell.dM_dh_self += boundary_term;
+        terms.dM_dh -= boundary_term;
+        for (int k = 0; k < 2; ++k) {
+          cell.dM_dc_self[k] += s * own_shift[k];
+          terms.dM_dc[k] -= s * neighbour_shift[k];
+        }
+        for (int k = 0; k < 3; ++k) {
+          cell.dI_dh_self[k] += moment_shift[k];
+          terms.dI_dh[k] -= moment_shift[k];
         }
       }
     }
   }
-  for (const auto& [heap, value] : neighbour_derivative) {
-    if (heap == me.owner) cell.dM_dh_self += value;  // a periodic image of itself moves with it
-    else cell.dM_dh_neighbours.emplace_back(heap, value);
-  }
-  for (const auto& [heap, value] : neighbour_position_derivative) {
-    if (heap == me.owner) {
-      cell.dM_dc_self[0] += value[0];
-      cell.dM_dc_self[1] += value[1];
+  std::sort(neighbour_terms.begin(), neighbour_terms.end(), [](const NeighbourTerms& a, const NeighbourTerms& b) { return a.heap < b.heap; });
+  for (const NeighbourTerms& t : neighbour_terms) {
+    if (t.heap == me.owner) {  // a periodic image of itself moves with it
+      cell.dM_dh_self += t.dM_dh;
+      for (int k = 0; k < 2; ++k) cell.dM_dc_self[k] += t.dM_dc[k];
+      for (int k = 0; k < 3; ++k) cell.dI_dh_self[k] += t.dI_dh[k];
     } else {
-      cell.dM_dc_neighbours.emplace_back(heap, value);
-    }
-  }
-  for (const auto& [heap, value] : neighbour_moment_derivative) {
-    if (heap == me.owner) {
-      for (int k = 0; k < 3; ++k) cell.dI_dh_self[k] += value[k];
-    } else {
-      cell.dI_dh_neighbours.emplace_back(heap, value);
+      cell.dM_dh_neighbours.emplace_back(t.heap, t.dM_dh);
+      cell.dM_dc_neighbours.emplace_back(t.heap, t.dM_dc);
+      cell.dI_dh_neighbours.emplace_back(t.heap, t.dI_dh);
     }
   }
   std::sort(cell.neighbours.begin(), cell.neighbours.end());
@@ -259,6 +304,7 @@ std::vector<CellIntegrals> cone_cells(const std::vector<Cone>& cones, const Cone
   }
   static thread_local std::map<int, GaussLegendre> rules;
   const GaussLegendre& rule = rules.try_emplace(options.quadrature_points, options.quadrature_points).first->second;
+  const double partition_radius = std::pow(options.quadrature_tolerance, -0.5 / options.quadrature_points);
   const std::vector<Site> sites = sites_of(cones, model);
   std::vector<WeightedSite> weighted;
   for (const Site& site : sites) weighted.push_back({site.x, site.y, site.h / model.tan_alpha});
@@ -269,10 +315,94 @@ std::vector<CellIntegrals> cone_cells(const std::vector<Cone>& cones, const Cone
       cells[i].hidden = true;
       continue;
     }
-    integrate_cell(static_cast<int>(i), sites, graph.neighbours[i], model, rule,
-                   options.quadrature_tolerance, cells[i]);
+    integrate_cell(static_cast<int>(i), sites, graph.neighbours[i], model, rule, partition_radius, cells[i]);
   }
   return cells;
+}
+
+std::vector<CellIntegrals> updated_cells(const std::vector<CellIntegrals>& cells, const std::vector<Cone>& previous,
+                                         const std::vector<Cone>& cones, const ConeModel& model, double relative_change,
+                                         const CellOptions& options) {
+  const std::size_t n = cones.size();
+  if (model.bc != BoxBoundary::walls || cells.size() != n || previous.size() != n ||
+      std::any_of(cells.begin(), cells.end(), [](const CellIntegrals& c) { return c.hidden; })) {
+    return cone_cells(cones, model, options);
+  }
+  // Rings of neighbours around the heaps that moved: ring 0 moved, ring 1 is recomputed with them,
+  // rings 2 and 3 complete their graph (a new neighbour after a small change is a neighbour's
+  // neighbour: an edge flip).
+  auto change = [&](int j) { return cones[static_cast<std::size_t>(j)].h - previous[static_cast<std::size_t>(j)].h; };
+  auto material_change = [&](std::size_t i) {  // to first order
+    double dM = cells[i].dM_dh_self * change(static_cast<int>(i));
+    for (const auto& [j, d] : cells[i].dM_dh_neighbours) dM += d * change(j);
+    return dM;
+  };
+  std::vector<int> ring(n, -1);
+  std::vector<std::size_t> frontier;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (std::abs(change(static_cast<int>(i))) > relative_change * previous[i].h ||
+        std::abs(material_change(i)) > relative_change * std::abs(cells[i].material)) {
+      ring[i] = 0;
+      frontier.push_back(i);
+    }
+  }
+  constexpr int recomputed_ring = 1, outer_ring = 3;
+  for (int r = 1; r <= outer_ring; ++r) {
+    std::vector<std::size_t> next;
+    for (const std::size_t i : frontier) {
+      for (const int j : cells[i].neighbours) {
+        if (ring[static_cast<std::size_t>(j)] < 0) {
+          ring[static_cast<std::size_t>(j)] = r;
+          next.push_back(static_cast<std::size_t>(j));
+        }
+      }
+    }
+    frontier = std::move(next);
+  }
+  std::vector<int> local;  // heaps of the local graph, by local index
+  for (std::size_t i = 0; i < n; ++i) {
+    if (ring[i] >= 0) local.push_back(static_cast<int>(i));
+  }
+  std::vector<WeightedSite> weighted;
+  for (const int i : local) {
+    const Cone& c = cones[static_cast<std::size_t>(i)];
+    weighted.push_back({c.x, c.y, c.h / model.tan_alpha});
+  }
+  const NeighbourGraph graph = local.empty() ? NeighbourGraph{} : apollonius_neighbours(weighted);
+  std::vector<int> candidates;
+  const std::vector<Site> sites = sites_of(cones, model);
+  static thread_local std::map<int, GaussLegendre> rules;
+  const GaussLegendre& rule = rules.try_emplace(options.quadrature_points, options.quadrature_points).first->second;
+  const double partition_radius = std::pow(options.quadrature_tolerance, -0.5 / options.quadrature_points);
+  std::vector<CellIntegrals> updated = cells;
+  for (std::size_t k = 0; k < local.size(); ++k) {
+    const auto i = static_cast<std::size_t>(local[k]);
+    if (ring[i] > recomputed_ring) continue;
+    if (graph.hidden[k]) return cone_cells(cones, model, options);
+    candidates.clear();
+    for (const int m : graph.neighbours[k]) candidates.push_back(local[static_cast<std::size_t>(m)]);
+    updated[i] = CellIntegrals{};
+    integrate_cell(static_cast<int>(i), sites, candidates, model, rule, partition_radius, updated[i]);
+    // A neighbour from the outermost ring means the local graph lacks a site that may bound the cell.
+    // (The graph's neighbours across a wall, outside the box, bound nothing and do not count.)
+    for (const int j : updated[i].neighbours) {
+      if (ring[static_cast<std::size_t>(j)] == outer_ring) return cone_cells(cones, model, options);
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (ring[i] >= 0 && ring[i] <= recomputed_ring) continue;
+    CellIntegrals& c = updated[i];
+    const double own = change(static_cast<int>(i));
+    c.material += material_change(i);
+    std::array<double, 3> moments{c.dI_dh_self[0] * own, c.dI_dh_self[1] * own, c.dI_dh_self[2] * own};
+    for (const auto& [j, d] : c.dI_dh_neighbours) {
+      for (std::size_t m = 0; m < 3; ++m) moments[m] += d[m] * change(j);
+    }
+    c.Ic += moments[0];
+    c.Is += moments[1];
+    c.I3 += moments[2];
+  }
+  return updated;
 }
 
 std::vector<std::vector<std::array<double, 2>>> cell_outlines(const std::vector<Cone>& cones, const ConeModel& model,

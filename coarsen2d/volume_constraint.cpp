@@ -3,8 +3,8 @@
 #include "common/error.hpp"
 #include "common/number_format.hpp"
 
+#include <Eigen/KLUSupport>
 #include <Eigen/SparseCore>
-#include <Eigen/SparseLU>
 
 #include <algorithm>
 #include <cmath>
@@ -22,6 +22,10 @@ constexpr double rounding_floor = 1e-10;
 constexpr int max_halvings = 40;
 constexpr int max_lifts = 5;
 constexpr double lift_fraction = 1e-9;  // of L, in height units times tan(alpha)
+// A Newton step recomputes the cells of the heaps whose height or material it moves by more than this
+// relative amount, and their neighbours; the rest move to first order (updated_cells), an error of
+// order 1e-12, below the rounding floor.
+constexpr double local_update_change = 1e-6;
 
 bool any_hidden(const std::vector<CellIntegrals>& cells) {
   return std::any_of(cells.begin(), cells.end(), [](const CellIntegrals& c) { return c.hidden; });
@@ -49,11 +53,11 @@ void lift_hidden(std::vector<Cone>& cones, std::vector<CellIntegrals>& cells, co
 }  // namespace
 
 struct ConstraintLinearisation::Factors {
-  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
+  Eigen::KLU<Eigen::SparseMatrix<double>> lu;
 
   Eigen::VectorXd solve(const Eigen::VectorXd& rhs) {
     Eigen::VectorXd x = lu.solve(rhs);
-    if (lu.info() != Eigen::Success) throw SolverError("heights: SparseLU solve failed");
+    if (lu.info() != Eigen::Success) throw SolverError("heights: KLU solve failed");
     return x;
   }
 };
@@ -72,7 +76,7 @@ ConstraintLinearisation::ConstraintLinearisation(const std::vector<CellIntegrals
   jacobian.setFromTriplets(entries.begin(), entries.end());
   factors_->lu.compute(jacobian);
   if (factors_->lu.info() != Eigen::Success) {
-    throw SolverError("heights: the Jacobian dM/dh is singular (" + factors_->lu.lastErrorMessage() + ")");
+    throw SolverError("heights: KLU could not factorise the Jacobian dM/dh (singular or ill-conditioned)");
   }
 }
 
@@ -139,9 +143,10 @@ HeightSolve solve_heights(std::vector<Cone>& cones, const std::vector<double>& m
     }
     // Backtrack while the step would hide a heap.
     std::vector<Cone> trial = cones;
+    const std::vector<CellIntegrals> at_cones = std::move(result.cells);
     for (int halving = 0;; ++halving) {
       for (int i = 0; i < n; ++i) trial[static_cast<std::size_t>(i)].h = cones[static_cast<std::size_t>(i)].h + scale * correction[static_cast<std::size_t>(i)];
-      result.cells = cone_cells(trial, model, cell_options);
+      result.cells = updated_cells(at_cones, cones, trial, model, local_update_change, cell_options);
       if (!any_hidden(result.cells)) break;
       if (halving >= max_halvings) {
         throw SolverError("heights: every Newton step hides a heap (step halved " + std::to_string(max_halvings) + " times)");

@@ -2,7 +2,7 @@
 // M_i (the part of its cone above the floor, cell_integrals.hpp), so for given apex positions the
 // heights solve the N equations M_i(x, y, h) = M_i^0. Newton's method on them uses the sparse
 // Jacobian dM_i/dh_j (neighbours only; column sums are the areas above the floor, so it is well posed
-// while every heap has a cell), factorised by Eigen's SparseLU. Cost per iteration O(N log N) for the
+// while every heap has a cell), factorised by SuiteSparse KLU (through Eigen). Cost per iteration O(N log N) for the
 // cells plus the sparse factorisation.
 //
 // The same constraint differentiated in time (index reduction) gives the heights' rates from the

@@ -11,6 +11,7 @@ packages=(
   libgsl-dev          # reference ODE stepper, quadrature, fits, Levin u-transform
   libcgal-dev         # Apollonius graph for the 2D cone model
   libeigen3-dev       # linear algebra
+  libsuitesparse-dev  # KLU sparse LU (2D cone model's height constraint)
   catch2              # tests
   libcli11-dev        # command-line parsing
   nlohmann-json3-dev  # JSON output

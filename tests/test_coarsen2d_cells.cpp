@@ -11,8 +11,10 @@
 // (4) the material derivatives dM_i/dh_j against central finite differences of the material, and
 //     their column sums against the areas above the floor;
 // (5) heights from materials: solve_heights recovers the heights that produced the materials;
+//     the local update of a Newton step (updated_cells) against all cells computed anew;
 // (6) bad input: apexes outside the box, duplicate apexes, non-positive heights, bad model values.
 #include "coarsen2d/cell_integrals.hpp"
+#include "coarsen2d/initial_cones.hpp"
 #include "coarsen2d/volume_constraint.hpp"
 #include "reference/cone_cells_reference.hpp"
 
@@ -20,6 +22,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -173,6 +176,44 @@ TEST_CASE("coarsen2d cells: material derivatives against finite differences", "[
     if (std::abs(cells[j].material - cells[j].volume) < 1e-15) CHECK(column == Approx(cells[j].area).epsilon(1e-10));
     else CHECK(column < cells[j].area);
   }
+}
+
+TEST_CASE("coarsen2d cells: the local update of a Newton step against all cells computed anew", "[coarsen2d]") {
+  const ConeModel model;
+  const std::vector<Cone> before = initial_cones(200, Layout::random, 3, 0, model);
+  const auto cells = cone_cells(before, model);
+  std::vector<Cone> after = before;
+  // Two neighbouring heaps near the middle move by 1e-3 of their height, every other by 1e-9.
+  std::size_t centre = 0;
+  for (std::size_t i = 0; i < before.size(); ++i) {
+    if (std::hypot(before[i].x - 0.5, before[i].y - 0.5) < std::hypot(before[centre].x - 0.5, before[centre].y - 0.5)) centre = i;
+  }
+  const auto partner = static_cast<std::size_t>(cells[centre].neighbours.front());
+  for (std::size_t i = 0; i < after.size(); ++i) after[i].h *= 1.0 + ((i == centre || i == partner) ? 1e-3 : 1e-9);
+  constexpr double threshold = 1e-6;
+  const auto updated = updated_cells(cells, before, after, model, threshold);
+  const auto fresh = cone_cells(after, model);
+  for (std::size_t i = 0; i < after.size(); ++i) {
+    INFO("heap " << i);
+    REQUIRE(!updated[i].hidden);
+    // Recomputed cells agree to rounding, first-order ones to the square of their change.
+    const bool near = i == centre || i == partner || std::find(cells[centre].neighbours.begin(), cells[centre].neighbours.end(),
+                                                               static_cast<int>(i)) != cells[centre].neighbours.end();
+    const double tolerance = near ? 1e-13 : 1e-12;
+    CHECK(std::abs(updated[i].material - fresh[i].material) < tolerance * fresh[i].material);
+    CHECK(std::abs(updated[i].I3 - fresh[i].I3) < tolerance * fresh[i].I3);
+    CHECK(std::hypot(updated[i].Ic - fresh[i].Ic, updated[i].Is - fresh[i].Is) < tolerance * fresh[i].I3);
+    if (near) CHECK(updated[i].neighbours == fresh[i].neighbours);
+  }
+  // The change is felt: the moved pair's material differs from before by far more than the tolerance.
+  CHECK(std::abs(updated[centre].material - cells[centre].material) > 1e-5 * cells[centre].material);
+  // A periodic box is recomputed in full.
+  ConeModel periodic = model;
+  periodic.bc = BoxBoundary::periodic;
+  const auto periodic_cells = cone_cells(before, periodic);
+  const auto periodic_updated = updated_cells(periodic_cells, before, after, periodic, threshold);
+  const auto periodic_fresh = cone_cells(after, periodic);
+  for (std::size_t i = 0; i < after.size(); ++i) CHECK(periodic_updated[i].material == periodic_fresh[i].material);
 }
 
 TEST_CASE("coarsen2d cells: material derivatives in the apex positions against finite differences", "[coarsen2d]") {

@@ -44,12 +44,13 @@ set_out(name, ext, w, h) = (out_path = sprintf("%s/%s.%s", dir, name, ext), \
     (ext eq "png" ? "notransparent" : "fixed background rgb 'white'")))
 
 # awk, run on the heaps file then the cells file (/dev/null for a missing one), writes gnuplot
+# (rows are kept in arrays and printed at the end: appending to one string per panel is quadratic)
 # commands: per panel k a datablock $Ck of closed cell polygons (x y h, one blank line between
 # polygons) and $Hk of apexes (x y h pointsize dx dy, the arrow scaled for the panel), and the
 # word lists st (times), sn (heap counts), snc and snh (rows in $Ck and $Hk), with nsnap panels
 prep = '\
 function addsnap(s, t) { if (!(s in tof)) { tof[s] = t; ns++; key[ns] = s } } \
-function closepoly() { if (prev != "") cb[ps] = cb[ps] fx " " fy " " fh "\n\n" } \
+function closepoly() { if (prev != "") { cl[ps, ++nl[ps]] = fx " " fy " " fh; cl[ps, ++nl[ps]] = "" } } \
 { sub(/\r$/, "") } \
 FNR == 1 || NF < 5 { next } \
 FILENAME == ARGV[1] { s = $1 + 0; addsnap(s, $2); n = ++nh[s]; \
@@ -59,13 +60,14 @@ FILENAME == ARGV[1] { s = $1 + 0; addsnap(s, $2); n = ++nh[s]; \
 { s = $1 + 0; addsnap(s, $2); k = s SUBSEP ($3 + 0); h = (k in hof) ? hof[k] : 0; \
   if (k != prev) { closepoly(); prev = k; ps = s; fx = $4; fy = $5; fh = h; \
       if (!(k in seen)) { seen[k] = 1; ncell[s]++ } } \
-  cb[s] = cb[s] $4 " " $5 " " h "\n"; nc[s]++ } \
+  cl[s, ++nl[s]] = $4 " " $5 " " h; nc[s]++ } \
 END { closepoly(); \
   for (i = 2; i <= ns; i++) for (j = i; j > 1 && key[j - 1] > key[j]; j--) { x = key[j]; key[j] = key[j - 1]; key[j - 1] = x } \
   if (ns > 6) { printf "print \"coarsen2d_snapshots.gp: %d snapshots, only the first 6 drawn\"\n", ns; ns = 6 } \
   st = sn = snc = snh = ""; \
   for (i = 1; i <= ns; i++) { s = key[i]; \
-    printf "$C%d << EOD\n%sEOD\n$H%d << EOD\n", i, cb[s], i; \
+    printf "$C%d << EOD\n", i; for (n = 1; n <= nl[s]; n++) print cl[s, n]; \
+    printf "EOD\n$H%d << EOD\n", i; \
     for (n = 1; n <= nh[s]; n++) { sc = (vmax[s] > 0) ? 0.12 * box / vmax[s] : 0; \
       printf "%s %s %s %.6g %.9g %.9g\n", hx[s, n], hy[s, n], hh[s, n], \
           (hmax > 0 ? 0.5 + 2.0 * hh[s, n] / hmax : 1.0), hvx[s, n] * sc, hvy[s, n] * sc } \
