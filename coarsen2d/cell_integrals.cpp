@@ -207,6 +207,17 @@ NeighbourTerms& terms_of(std::vector<NeighbourTerms>& all, int heap) {
   return all.emplace_back(NeighbourTerms{heap, 0.0, {}, {}});
 }
 
+// The Gauss-Legendre rule of `options`, computed once per order and thread.
+const GaussLegendre& rule_of(const CellOptions& options) {
+  static thread_local std::map<int, GaussLegendre> rules;
+  return rules.try_emplace(options.quadrature_points, options.quadrature_points).first->second;
+}
+
+// The Bernstein-ellipse parameter smooth_partition needs for `options`: tolerance^(-1/(2n)).
+double partition_radius_of(const CellOptions& options) {
+  return std::pow(options.quadrature_tolerance, -0.5 / options.quadrature_points);
+}
+
 void integrate_cell(int i, const std::vector<Site>& sites, const std::vector<int>& candidates, const ConeModel& model,
                     const GaussLegendre& rule, double partition_radius, CellIntegrals& cell) {
   const Site& me = sites[static_cast<std::size_t>(i)];
@@ -302,9 +313,8 @@ std::vector<CellIntegrals> cone_cells(const std::vector<Cone>& cones, const Cone
   if (options.quadrature_points < 1) {
     throw InputError("quadrature points = " + std::to_string(options.quadrature_points) + ": need at least 1");
   }
-  static thread_local std::map<int, GaussLegendre> rules;
-  const GaussLegendre& rule = rules.try_emplace(options.quadrature_points, options.quadrature_points).first->second;
-  const double partition_radius = std::pow(options.quadrature_tolerance, -0.5 / options.quadrature_points);
+  const GaussLegendre& rule = rule_of(options);
+  const double partition_radius = partition_radius_of(options);
   const std::vector<Site> sites = sites_of(cones, model);
   std::vector<WeightedSite> weighted;
   for (const Site& site : sites) weighted.push_back({site.x, site.y, site.h / model.tan_alpha});
@@ -371,9 +381,8 @@ std::vector<CellIntegrals> updated_cells(const std::vector<CellIntegrals>& cells
   const NeighbourGraph graph = local.empty() ? NeighbourGraph{} : apollonius_neighbours(weighted);
   std::vector<int> candidates;
   const std::vector<Site> sites = sites_of(cones, model);
-  static thread_local std::map<int, GaussLegendre> rules;
-  const GaussLegendre& rule = rules.try_emplace(options.quadrature_points, options.quadrature_points).first->second;
-  const double partition_radius = std::pow(options.quadrature_tolerance, -0.5 / options.quadrature_points);
+  const GaussLegendre& rule = rule_of(options);
+  const double partition_radius = partition_radius_of(options);
   std::vector<CellIntegrals> updated = cells;
   for (std::size_t k = 0; k < local.size(); ++k) {
     const auto i = static_cast<std::size_t>(local[k]);
