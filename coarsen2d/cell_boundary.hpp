@@ -7,7 +7,8 @@
 //   wall:         P = distance to the wall, Q = 1, R = 0, phi = the wall's outward normal.
 // r_v(theta) is the smallest of them. Two curves cross where a cos(theta) + b sin(theta) = c, solved
 // in closed form, so the cell boundary splits exactly into arcs, each on one curve, between those
-// crossings and the curves' domain ends; no angle is sampled.
+// crossings and the curves' domain ends; no angle is sampled. cell_arcs finds them by walking once
+// around the apex (K crossings per arc); a degenerate vertex falls back to all K^2 crossings.
 #pragma once
 
 #include <vector>

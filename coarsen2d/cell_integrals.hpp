@@ -14,8 +14,9 @@
 // (volume_constraint.hpp). The moments Ic, Is, I3 change with the heights only through the moving
 // boundary, int (2 rho cos, 2 rho sin, 3 rho^2) d(rho)/dh: the velocities' response to a height
 // correction (cone_dynamics.hpp). Each arc (split
-// where it crosses the floor circle rho = w) is a smooth conic piece, integrated by Gauss-Legendre
-// quadrature of a chosen order on a partition of the arc set by the distance to the curve's pole. The thesis prints the volume as int (h - r_v tan(alpha)) r_v^2 / 2,
+// where it crosses the floor circle rho = w) is a smooth conic piece: a hyperbola piece is integrated
+// by Gauss-Legendre quadrature of a chosen order on a partition of the arc set by the distance to the
+// curve's pole, a wall piece in closed form. The thesis prints the volume as int (h - r_v tan(alpha)) r_v^2 / 2,
 // which is the volume minus tan(alpha) I3 / 6; the expression above is the volume under the cone.
 #pragma once
 
