@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Benchmarks of the 2D cone model (issue 3; not a test): the cost of one right-hand side against N
-# and of whole N0 = 49 realisations by each height method (bench/coarsen2d_bench.cpp), then the
+# and of whole realisations (bench/coarsen2d_bench.cpp), then the
 # wall time of the ensembles of the issue on all cores: 100 x N0 = 49 (the thesis's grid), and with
-# --full also 100 x N0 = 400 (random layout; hours on two cores). Each ensemble's figure of merit is
+# --full also 100 x N0 = 400 (random layout; about half an hour on two cores). Each ensemble's figure of merit is
 # its summary.json wall_time_s. Usage: bench/coarsen2d_bench.sh [--quick | --full]
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)

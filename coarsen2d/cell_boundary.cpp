@@ -226,9 +226,37 @@ double largest_radius(const std::vector<BoundaryCurve>& curves, const std::vecto
   double largest = 0.0;
   for (const Arc& arc : arcs) {
     const BoundaryCurve& c = curves[static_cast<std::size_t>(arc.curve)];
+    if (!(c.P > 0.0)) continue;  // a wall through the apex: rho = 0
     largest = std::max({largest, c.rho(arc.theta0), c.rho(arc.theta1)});
   }
   return largest;
+}
+
+CellReach::CellReach(const std::vector<BoundaryCurve>& curves, const std::vector<Arc>& arcs) {
+  for (const Arc& arc : arcs) {
+    const BoundaryCurve& k = curves[static_cast<std::size_t>(arc.curve)];
+    if (!(k.P > 0.0)) continue;
+    const double amplitude = k.Q / k.P;
+    pieces_.push_back({amplitude * k.cos_phi, amplitude * k.sin_phi, k.R / k.P, std::cos(arc.theta0), std::sin(arc.theta0),
+                       std::cos(arc.theta1), std::sin(arc.theta1), arc.theta1 - arc.theta0});
+  }
+}
+
+bool CellReach::reached_by(double dx, double dy, double delta) const {
+  const double P = 0.5 * (dx * dx + dy * dy - delta * delta);
+  if (!(P > 0.0)) return delta > 0.0;  // the apex is under the other cone (or on its rim)
+  const double a_other = dx / P, b_other = dy / P, e_other = delta / P;
+  for (const Piece& piece : pieces_) {
+    const double a = a_other - piece.a, b = b_other - piece.b, e = e_other - piece.e;
+    const double crest = std::sqrt(a * a + b * b);
+    if (!(e + crest > 0.0)) continue;
+    if (a * piece.c0 + b * piece.s0 + e > 0.0 || a * piece.c1 + b * piece.s1 + e > 0.0) return true;
+    // The crest, in direction (a, b), inside the arc: ahead of its start by less than its end is.
+    if (piece.span >= two_pi || diamond_ahead(a, b, piece.c0, piece.s0) < diamond_ahead(piece.c1, piece.s1, piece.c0, piece.s0)) {
+      return true;
+    }
+  }
+  return false;
 }
 
 std::vector<double> radius_crossings(const BoundaryCurve& curve, double radius, double theta0, double theta1) {

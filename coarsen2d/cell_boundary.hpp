@@ -39,8 +39,28 @@ struct Arc {
 std::vector<Arc> cell_arcs(const std::vector<BoundaryCurve>& curves, bool open_allowed = false);
 
 // The largest r_v on the arcs (on each arc rho is largest at an end: its denominator is smallest
-// there, since an arc never contains the direction opposite to the curve's focus axis).
+// there, since an arc never contains the direction opposite to the curve's focus axis; on a wall
+// through the apex it is 0).
 double largest_radius(const std::vector<BoundaryCurve>& curves, const std::vector<Arc>& arcs);
+
+// Whether a cone left out of a cell's boundary comes closer to the apex than r_v somewhere on its
+// arcs: then it cuts into the cell, which the arcs (computed without it) do not know. Exact: on each
+// arc the difference of the reciprocals 1/rho is a sinusoid, whose largest value there is at an end
+// or at its crest. Arcs on a wall through the apex (rho = 0) hold nothing to cut into.
+class CellReach {
+ public:
+  CellReach(const std::vector<BoundaryCurve>& curves, const std::vector<Arc>& arcs);
+  // The cone at d = (dx, dy) from the apex, delta = w_j - w_i (as for neighbour_curve).
+  bool reached_by(double dx, double dy, double delta) const;
+
+ private:
+  struct Piece {
+    double a, b, e;                  // 1/rho = a cos(theta) + b sin(theta) + e on this arc
+    double c0, s0, c1, s1;           // the directions of the arc's ends
+    double span;                     // theta1 - theta0
+  };
+  std::vector<Piece> pieces_;
+};
 
 // Angles in (theta0, theta1) where curve k crosses the circle rho = radius, sorted.
 std::vector<double> radius_crossings(const BoundaryCurve& curve, double radius, double theta0, double theta1);

@@ -1,5 +1,6 @@
 #include "coarsen2d/cell_integrals.hpp"
 
+#include "coarsen2d/apex_grid.hpp"
 #include "coarsen2d/apollonius_neighbours.hpp"
 #include "coarsen2d/cell_boundary.hpp"
 #include "common/error.hpp"
@@ -131,7 +132,7 @@ CellBoundary boundary_of(int i, const std::vector<Site>& sites, const std::vecto
   for (int j : candidates) {
     const Site& other = sites[static_cast<std::size_t>(j)];
     const double dx = other.x - me.x, dy = other.y - me.y, delta = (other.h - me.h) / s;
-    if (std::hypot(dx, dy) <= -delta) continue;  // j lies under cone i
+    if (std::sqrt(dx * dx + dy * dy) <= -delta) continue;  // j lies under cone i
     b.curves.push_back(neighbour_curve(dx, dy, delta, j));
   }
   b.arcs = cell_arcs(b.curves, model.bc == BoxBoundary::walls);
@@ -218,11 +219,11 @@ double partition_radius_of(const CellOptions& options) {
   return std::pow(options.quadrature_tolerance, -0.5 / options.quadrature_points);
 }
 
-void integrate_cell(int i, const std::vector<Site>& sites, const std::vector<int>& candidates, const ConeModel& model,
+void integrate_cell(int i, const std::vector<Site>& sites, const CellBoundary& boundary, const ConeModel& model,
                     const GaussLegendre& rule, double partition_radius, CellIntegrals& cell) {
   const Site& me = sites[static_cast<std::size_t>(i)];
   const double s = model.tan_alpha, w = me.h / s;
-  const auto [curves, arcs] = boundary_of(i, sites, candidates, model);
+  const auto& [curves, arcs] = boundary;
   std::vector<NeighbourTerms> neighbour_terms;
   const auto& nodes = rule.nodes();
   const auto& weights = rule.weights();
@@ -307,6 +308,51 @@ void integrate_cell(int i, const std::vector<Site>& sites, const std::vector<int
   cell.neighbours.erase(std::remove(cell.neighbours.begin(), cell.neighbours.end(), me.owner), cell.neighbours.end());
 }
 
+// The cell of heap i (walls) from `candidates` and the cones found to reach into it: false if a
+// candidate hides its apex. A point of the cell lies within R (its largest radius) of apex i, and
+// cone j's bisector with i comes no closer to c_i than (|c_j - c_i| - (w_j - w_i)) / 2; so only the
+// apexes within 2 R + (w_max - w_i) can reach in, and those are tested exactly (CellReach).
+// A cone that does (a new neighbour: an edge flip since the candidates' state) joins the
+// candidates and the cell is computed again.
+bool certified_cell(int i, const std::vector<Site>& sites, std::vector<int> candidates, const ApexGrid& grid, double w_max,
+                    const ConeModel& model, const GaussLegendre& rule, double partition_radius, CellIntegrals& cell) {
+  constexpr int max_rounds = 4;
+  const Site& me = sites[static_cast<std::size_t>(i)];
+  const double s = model.tan_alpha, w = me.h / s;
+  for (int round = 0; round < max_rounds; ++round) {
+    for (const int j : candidates) {
+      const Site& other = sites[static_cast<std::size_t>(j)];
+      const double dx = other.x - me.x, dy = other.y - me.y;
+      if (std::sqrt(dx * dx + dy * dy) <= (other.h - me.h) / s) return false;
+    }
+    const CellBoundary boundary = boundary_of(i, sites, candidates, model);
+    if (boundary.arcs.empty()) return false;
+    const double R = largest_radius(boundary.curves, boundary.arcs);
+    const CellReach reach(boundary.curves, boundary.arcs);
+    const std::size_t known = candidates.size();
+    grid.near(me.x, me.y, 2.0 * R + (w_max - w), [&](int j) {
+      if (j == i) return;
+      const Site& other = sites[static_cast<std::size_t>(j)];
+      const double dx = other.x - me.x, dy = other.y - me.y, delta = other.h / s - w, d2 = dx * dx + dy * dy;
+      const double nearest = 2.0 * R + delta;  // the bisector is farther than R unless d < 2 R + delta
+      if (!(nearest > 0.0) || d2 >= nearest * nearest || (delta < 0.0 && d2 <= delta * delta)) return;
+      if (std::find(candidates.begin(), candidates.end(), j) != candidates.end()) return;
+      if (reach.reached_by(dx, dy, delta)) candidates.push_back(j);
+    });
+    if (candidates.size() == known) {
+      integrate_cell(i, sites, boundary, model, rule, partition_radius, cell);
+      return true;
+    }
+  }
+  return false;
+}
+
+double largest_weight(const std::vector<Cone>& cones, double tan_alpha) {
+  double largest = 0.0;
+  for (const Cone& c : cones) largest = std::max(largest, c.h / tan_alpha);
+  return largest;
+}
+
 }  // namespace
 
 std::vector<CellIntegrals> cone_cells(const std::vector<Cone>& cones, const ConeModel& model, const CellOptions& options) {
@@ -325,7 +371,25 @@ std::vector<CellIntegrals> cone_cells(const std::vector<Cone>& cones, const Cone
       cells[i].hidden = true;
       continue;
     }
-    integrate_cell(static_cast<int>(i), sites, graph.neighbours[i], model, rule, partition_radius, cells[i]);
+    integrate_cell(static_cast<int>(i), sites, boundary_of(static_cast<int>(i), sites, graph.neighbours[i], model), model, rule,
+                   partition_radius, cells[i]);
+  }
+  return cells;
+}
+
+std::vector<CellIntegrals> cone_cells_near(const std::vector<Cone>& cones, const std::vector<std::vector<int>>& candidates,
+                                           const ConeModel& model, const CellOptions& options) {
+  if (model.bc != BoxBoundary::walls || candidates.size() != cones.size()) return cone_cells(cones, model, options);
+  const GaussLegendre& rule = rule_of(options);
+  const double partition_radius = partition_radius_of(options);
+  const std::vector<Site> sites = sites_of(cones, model);
+  const ApexGrid grid(cones, model.L);
+  const double w_max = largest_weight(cones, model.tan_alpha);
+  std::vector<CellIntegrals> cells(cones.size());
+  for (std::size_t i = 0; i < cones.size(); ++i) {
+    if (!certified_cell(static_cast<int>(i), sites, candidates[i], grid, w_max, model, rule, partition_radius, cells[i])) {
+      return cone_cells(cones, model, options);
+    }
   }
   return cells;
 }
@@ -369,33 +433,46 @@ std::vector<CellIntegrals> updated_cells(const std::vector<CellIntegrals>& cells
     }
     frontier = std::move(next);
   }
-  std::vector<int> local;  // heaps of the local graph, by local index
-  for (std::size_t i = 0; i < n; ++i) {
-    if (ring[i] >= 0) local.push_back(static_cast<int>(i));
-  }
-  std::vector<WeightedSite> weighted;
-  for (const int i : local) {
-    const Cone& c = cones[static_cast<std::size_t>(i)];
-    weighted.push_back({c.x, c.y, c.h / model.tan_alpha});
-  }
-  const NeighbourGraph graph = local.empty() ? NeighbourGraph{} : apollonius_neighbours(weighted);
-  std::vector<int> candidates;
   const std::vector<Site> sites = sites_of(cones, model);
   const GaussLegendre& rule = rule_of(options);
   const double partition_radius = partition_radius_of(options);
   std::vector<CellIntegrals> updated = cells;
-  for (std::size_t k = 0; k < local.size(); ++k) {
-    const auto i = static_cast<std::size_t>(local[k]);
-    if (ring[i] > recomputed_ring) continue;
-    if (graph.hidden[k]) return cone_cells(cones, model, options);
-    candidates.clear();
-    for (const int m : graph.neighbours[k]) candidates.push_back(local[static_cast<std::size_t>(m)]);
+  // The recomputed cells from their neighbours before the step, certified against every cone;
+  // failing that, from the Apollonius graph of the local sites.
+  const ApexGrid grid(cones, model.L);
+  const double w_max = largest_weight(cones, model.tan_alpha);
+  bool certified = true;
+  for (std::size_t i = 0; i < n && certified; ++i) {
+    if (ring[i] < 0 || ring[i] > recomputed_ring) continue;
     updated[i] = CellIntegrals{};
-    integrate_cell(static_cast<int>(i), sites, candidates, model, rule, partition_radius, updated[i]);
-    // A neighbour from the outermost ring means the local graph lacks a site that may bound the cell.
-    // (The graph's neighbours across a wall, outside the box, bound nothing and do not count.)
-    for (const int j : updated[i].neighbours) {
-      if (ring[static_cast<std::size_t>(j)] == outer_ring) return cone_cells(cones, model, options);
+    certified = certified_cell(static_cast<int>(i), sites, cells[i].neighbours, grid, w_max, model, rule, partition_radius, updated[i]);
+  }
+  if (!certified) {
+    std::vector<int> local;  // heaps of the local graph, by local index
+    for (std::size_t i = 0; i < n; ++i) {
+      if (ring[i] >= 0) local.push_back(static_cast<int>(i));
+    }
+    std::vector<WeightedSite> weighted;
+    for (const int i : local) {
+      const Cone& c = cones[static_cast<std::size_t>(i)];
+      weighted.push_back({c.x, c.y, c.h / model.tan_alpha});
+    }
+    const NeighbourGraph graph = apollonius_neighbours(weighted);
+    std::vector<int> candidates;
+    for (std::size_t k = 0; k < local.size(); ++k) {
+      const auto i = static_cast<std::size_t>(local[k]);
+      if (ring[i] > recomputed_ring) continue;
+      if (graph.hidden[k]) return cone_cells(cones, model, options);
+      candidates.clear();
+      for (const int m : graph.neighbours[k]) candidates.push_back(local[static_cast<std::size_t>(m)]);
+      updated[i] = CellIntegrals{};
+      integrate_cell(static_cast<int>(i), sites, boundary_of(static_cast<int>(i), sites, candidates, model), model, rule,
+                     partition_radius, updated[i]);
+      // A neighbour from the outermost ring means the local graph lacks a site that may bound the cell.
+      // (The graph's neighbours across a wall, outside the box, bound nothing and do not count.)
+      for (const int j : updated[i].neighbours) {
+        if (ring[static_cast<std::size_t>(j)] == outer_ring) return cone_cells(cones, model, options);
+      }
     }
   }
   for (std::size_t i = 0; i < n; ++i) {

@@ -48,10 +48,20 @@ struct CellOptions {
 
 std::vector<CellIntegrals> cone_cells(const std::vector<Cone>& cones, const ConeModel& model, const CellOptions& options = {});
 
+// The same cells, computed from a guess at each heap's neighbours (`candidates[i]`, e.g. those at a
+// nearby earlier state) instead of the Apollonius graph, and certified: every cone that could reach
+// into a cell (within twice its radius, allowing for the weights) is tested exactly against its
+// arcs, and one that reaches in (a new neighbour) joins the guess and the cell is computed again.
+// If a guess hides an apex, or a cell does not settle, all cells are computed by cone_cells. Walls
+// only; a periodic box goes to cone_cells.
+std::vector<CellIntegrals> cone_cells_near(const std::vector<Cone>& cones, const std::vector<std::vector<int>>& candidates,
+                                           const ConeModel& model, const CellOptions& options = {});
+
 // The cells after the heights changed (apexes unchanged) from `previous`, at which `cells` were
 // computed, to `cones`: the heaps whose height, or whose material to first order, moved by more than
-// `relative_change` of itself, and their neighbours, are recomputed exactly, with the Apollonius
-// graph of the sites within three neighbour rings of them; every other cell has its material and
+// `relative_change` of itself, and their neighbours, are recomputed exactly: from their neighbours
+// in `cells`, certified as in cone_cells_near, or else with the Apollonius graph of the sites within
+// three neighbour rings of them; every other cell has its material and
 // moments moved to first order through its height derivatives (error of order relative_change^2;
 // its area, volume and derivatives stay those of `previous`). A Newton step that
 // moves only the heights near a merge then costs a few cells instead of all. Walls only; in a

@@ -55,7 +55,8 @@ class Interval {
       double nearest = model_.L;
       if (i < cells_.size()) {
         for (int j : cells_[i].neighbours) {
-          nearest = std::min(nearest, std::hypot(separation(y[2 * i], y[2 * j], model_), separation(y[2 * i + 1], y[2 * j + 1], model_)));
+          const double dx = separation(y[2 * i], y[2 * j], model_), dy = separation(y[2 * i + 1], y[2 * j + 1], model_);
+          nearest = std::min(nearest, std::sqrt(dx * dx + dy * dy));
         }
       }
       g[i] = nearest - options_.merge_distance * model_.L;
@@ -94,6 +95,19 @@ class Interval {
     }
   }
 
+  // The neighbours of the last right-hand side's cells: the next one's state is near, so they are
+  // its cells' neighbours too, but for an edge flip now and then (cone_cells_near checks). None
+  // before the first, or if a heap was hidden.
+  std::vector<std::vector<int>> neighbours_of_last_cells() const {
+    std::vector<std::vector<int>> neighbours;
+    if (cells_.size() != heaps_.size()) return neighbours;
+    for (const CellIntegrals& c : cells_) {
+      if (c.hidden) return {};
+      neighbours.push_back(c.neighbours);
+    }
+    return neighbours;
+  }
+
   void apex_velocities(double* dy) const {
     for (std::size_t i = 0; i < heaps_.size(); ++i) {
       const auto [vx, vy] = peak_velocity(cells_[i], model_.C);
@@ -119,7 +133,7 @@ class Interval {
     for (std::size_t i = 0; i < n; ++i) ode_heights[i] = cones_[i].h;
     HeightSolveOptions rough;
     rough.rel_tol = linearisation_limit;
-    HeightSolve solve = solve_heights(cones_, materials_, model_, options_.cells, rough);
+    HeightSolve solve = solve_heights(cones_, materials_, model_, options_.cells, rough, neighbours_of_last_cells());
     newton_iterations_ += solve.iterations;
     cells_ = std::move(solve.cells);
     const ConstraintLinearisation linearisation(cells_);
@@ -157,7 +171,7 @@ class Interval {
         if (guess > 0.0) cones_[i].h = guess;
       }
     }
-    HeightSolve solve = solve_heights(cones_, materials_, model_, options_.cells);
+    HeightSolve solve = solve_heights(cones_, materials_, model_, options_.cells, {}, neighbours_of_last_cells());
     newton_iterations_ += solve.iterations;
     cells_ = std::move(solve.cells);
     std::vector<double> heights(n);

@@ -1,9 +1,9 @@
 #include "coarsen2d/volume_constraint.hpp"
 
+#include "coarsen2d/klu_factorisation.hpp"
 #include "common/error.hpp"
 #include "common/number_format.hpp"
 
-#include <Eigen/KLUSupport>
 #include <Eigen/SparseCore>
 
 #include <algorithm>
@@ -53,13 +53,7 @@ void lift_hidden(std::vector<Cone>& cones, std::vector<CellIntegrals>& cells, co
 }  // namespace
 
 struct ConstraintLinearisation::Factors {
-  Eigen::KLU<Eigen::SparseMatrix<double>> lu;
-
-  Eigen::VectorXd solve(const Eigen::VectorXd& rhs) {
-    Eigen::VectorXd x = lu.solve(rhs);
-    if (lu.info() != Eigen::Success) throw SolverError("heights: KLU solve failed");
-    return x;
-  }
+  std::unique_ptr<KluFactorisation> lu;
 };
 
 ConstraintLinearisation::ConstraintLinearisation(const std::vector<CellIntegrals>& cells)
@@ -74,10 +68,7 @@ ConstraintLinearisation::ConstraintLinearisation(const std::vector<CellIntegrals
   }
   Eigen::SparseMatrix<double> jacobian(n, n);
   jacobian.setFromTriplets(entries.begin(), entries.end());
-  factors_->lu.compute(jacobian);
-  if (factors_->lu.info() != Eigen::Success) {
-    throw SolverError("heights: KLU could not factorise the Jacobian dM/dh (singular or ill-conditioned)");
-  }
+  factors_->lu = std::make_unique<KluFactorisation>(jacobian);
 }
 
 ConstraintLinearisation::~ConstraintLinearisation() = default;
@@ -85,7 +76,7 @@ ConstraintLinearisation::~ConstraintLinearisation() = default;
 std::vector<double> ConstraintLinearisation::height_correction(const std::vector<double>& materials) const {
   Eigen::VectorXd residual(static_cast<Eigen::Index>(cells_.size()));
   for (std::size_t i = 0; i < cells_.size(); ++i) residual[static_cast<Eigen::Index>(i)] = materials[i] - cells_[i].material;
-  const Eigen::VectorXd step = factors_->solve(residual);
+  const Eigen::VectorXd step = factors_->lu->solve(residual);
   return {step.data(), step.data() + step.size()};
 }
 
@@ -99,15 +90,16 @@ std::vector<double> ConstraintLinearisation::height_rates(const std::vector<doub
     }
     rhs[static_cast<Eigen::Index>(i)] = -rate;
   }
-  const Eigen::VectorXd rates = factors_->solve(rhs);
+  const Eigen::VectorXd rates = factors_->lu->solve(rhs);
   return {rates.data(), rates.data() + rates.size()};
 }
 
 HeightSolve solve_heights(std::vector<Cone>& cones, const std::vector<double>& materials, const ConeModel& model,
-                          const CellOptions& cell_options, const HeightSolveOptions& options) {
+                          const CellOptions& cell_options, const HeightSolveOptions& options,
+                          const std::vector<std::vector<int>>& neighbours) {
   const int n = static_cast<int>(cones.size());
   HeightSolve result;
-  result.cells = cone_cells(cones, model, cell_options);
+  result.cells = neighbours.empty() ? cone_cells(cones, model, cell_options) : cone_cells_near(cones, neighbours, model, cell_options);
   lift_hidden(cones, result.cells, model, cell_options);
   double previous_worst = INFINITY;
   for (int iteration = 0;; ++iteration) {

@@ -2,7 +2,7 @@
 // M_i (the part of its cone above the floor, cell_integrals.hpp), so for given apex positions the
 // heights solve the N equations M_i(x, y, h) = M_i^0. Newton's method on them uses the sparse
 // Jacobian dM_i/dh_j (neighbours only; column sums are the areas above the floor, so it is well posed
-// while every heap has a cell), factorised by SuiteSparse KLU (through Eigen). The first evaluation
+// while every heap has a cell), factorised by SuiteSparse KLU (klu_factorisation.hpp). The first evaluation
 // costs O(N log N) for the cells; each Newton step then recomputes only the cells around the heaps it
 // moves (updated_cells), plus the sparse factorisation.
 //
@@ -31,9 +31,11 @@ struct HeightSolveOptions {
 
 // Solves in place: cones' h on entry is the starting guess, on return the solution. SolverError
 // naming the heap and the residual when Newton does not converge, or when a heap's cell vanishes
-// (its cone hidden: its material cannot be held).
+// (its cone hidden: its material cannot be held). With `neighbours` (per heap, its neighbours at a
+// nearby state) the first cells come from cone_cells_near.
 HeightSolve solve_heights(std::vector<Cone>& cones, const std::vector<double>& materials, const ConeModel& model,
-                          const CellOptions& cell_options, const HeightSolveOptions& options = {});
+                          const CellOptions& cell_options, const HeightSolveOptions& options = {},
+                          const std::vector<std::vector<int>>& neighbours = {});
 
 // dM/dh at one state, factorised; SolverError if a heap is hidden or the matrix singular. Holds a
 // reference to the cells.

@@ -11,7 +11,9 @@
 // (4) the material derivatives dM_i/dh_j against central finite differences of the material, and
 //     their column sums against the areas above the floor;
 // (5) heights from materials: solve_heights recovers the heights that produced the materials;
-//     the local update of a Newton step (updated_cells) against all cells computed anew;
+//     the local update of a Newton step (updated_cells) against all cells computed anew; cells from
+//     guessed neighbours (cone_cells_near: true, incomplete, none, or a nearby state's) against the
+//     Apollonius graph's;
 // (6) bad input: apexes outside the box, duplicate apexes, non-positive heights, bad model values.
 #include "coarsen2d/cell_integrals.hpp"
 #include "coarsen2d/initial_cones.hpp"
@@ -214,6 +216,75 @@ TEST_CASE("coarsen2d cells: the local update of a Newton step against all cells 
   const auto periodic_updated = updated_cells(periodic_cells, before, after, periodic, threshold);
   const auto periodic_fresh = cone_cells(after, periodic);
   for (std::size_t i = 0; i < after.size(); ++i) CHECK(periodic_updated[i].material == periodic_fresh[i].material);
+}
+
+TEST_CASE("coarsen2d cells: cells from guessed neighbours, certified, against the Apollonius graph's", "[coarsen2d]") {
+  const ConeModel model;
+  std::vector<Cone> cones = initial_cones(200, Layout::random, 5, 0, model);
+  // Some apexes on the walls and one in a corner: their cells have a wall through the apex.
+  std::size_t pinned = 0;
+  for (Cone& c : cones) {
+    if (c.x < 0.04 && pinned < 4) c.x = 0.0, ++pinned;
+    else if (c.y > 0.96 && pinned < 6) c.y = 1.0, ++pinned;
+  }
+  cones.front().x = cones.front().y = 0.0;
+  const auto fresh = cone_cells(cones, model);
+  REQUIRE(std::none_of(fresh.begin(), fresh.end(), [](const CellIntegrals& c) { return c.hidden; }));
+  auto same_cells = [&](const std::vector<CellIntegrals>& cells) {
+    REQUIRE(cells.size() == fresh.size());
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      INFO("heap " << i << " at (" << cones[i].x << ", " << cones[i].y << ")");
+      CHECK(cells[i].neighbours == fresh[i].neighbours);
+      CHECK(std::abs(cells[i].material - fresh[i].material) < 1e-13 * fresh[i].material);
+      CHECK(std::abs(cells[i].I3 - fresh[i].I3) < 1e-13 * fresh[i].I3);
+      CHECK(std::hypot(cells[i].Ic - fresh[i].Ic, cells[i].Is - fresh[i].Is) < 1e-13 * fresh[i].I3);
+    }
+  };
+  std::vector<std::vector<int>> guess;
+  SECTION("the true neighbours") {
+    for (const auto& c : fresh) guess.push_back(c.neighbours);
+  }
+  SECTION("every guess missing two neighbours: they are found reaching into the cell") {
+    for (const auto& c : fresh) guess.emplace_back(c.neighbours.begin() + std::min<std::ptrdiff_t>(2, std::ssize(c.neighbours)), c.neighbours.end());
+  }
+  SECTION("no guess at all") {
+    guess.assign(cones.size(), {});
+  }
+  SECTION("the neighbours of a nearby state (edge flips)") {
+    std::vector<Cone> earlier = cones;
+    for (std::size_t i = 0; i < earlier.size(); ++i) {
+      if (earlier[i].x > 0.0 && earlier[i].x < 1.0) earlier[i].x = std::clamp(earlier[i].x + 4e-3 * std::sin(3.0 * static_cast<double>(i)), 1e-3, 1.0 - 1e-3);
+      earlier[i].h *= 1.0 + 0.05 * std::cos(7.0 * static_cast<double>(i));
+    }
+    const auto earlier_cells = cone_cells(earlier, model);
+    std::size_t flips = 0;
+    for (std::size_t i = 0; i < cones.size(); ++i) {
+      guess.push_back(earlier_cells[i].neighbours);
+      flips += earlier_cells[i].neighbours != fresh[i].neighbours;
+    }
+    CHECK(flips > 10);
+  }
+  same_cells(cone_cells_near(cones, guess, model));
+}
+
+TEST_CASE("coarsen2d cells: a guessed neighbour that hides an apex, and a periodic box, go to the Apollonius graph", "[coarsen2d]") {
+  const ConeModel model;
+  const double s = model.tan_alpha;
+  // Cone 1 lies entirely under cone 0 (1e-6 below its surface at the apex).
+  const std::vector<Cone> cones{{0.4, 0.5, 0.2}, {0.45, 0.5, 0.2 - 0.05 * s - 1e-6}, {0.8, 0.3, 0.1}, {0.2, 0.8, 0.12}};
+  const auto fresh = cone_cells(cones, model);
+  REQUIRE(fresh[1].hidden);
+  const auto near = cone_cells_near(cones, {{1, 2, 3}, {0}, {0, 3}, {0, 2}}, model);
+  for (std::size_t i = 0; i < cones.size(); ++i) {
+    CHECK(near[i].hidden == fresh[i].hidden);
+    CHECK(near[i].material == fresh[i].material);
+  }
+  ConeModel periodic = model;
+  periodic.bc = BoxBoundary::periodic;
+  const std::vector<Cone> visible{cones[0], cones[2], cones[3]};
+  const auto periodic_fresh = cone_cells(visible, periodic);
+  const auto periodic_near = cone_cells_near(visible, {{}, {}, {}}, periodic);
+  for (std::size_t i = 0; i < visible.size(); ++i) CHECK(periodic_near[i].material == periodic_fresh[i].material);
 }
 
 TEST_CASE("coarsen2d cells: material derivatives in the apex positions against finite differences", "[coarsen2d]") {
