@@ -112,7 +112,13 @@ nlohmann::json write_tau_statistics(const TauExperiment& experiment, const Merge
     const auto interval = bootstrap_interval(
         count, bootstrap_resamples, fit_confidence, experiment.seed ^ bootstrap_stream_salt,
         [&](std::span<const std::size_t> picks) {
+          // A level whose picks are all one realisation (drawn more than once) has no spread to
+          // measure and drops out of the fit, as a level with one lifetime does: its sample variance
+          // would be rounding, ~1e-32, weighting the point by ~1e30 (the exponent's interval then
+          // moved with the last bits of one lifetime).
           std::vector<double> sum(levels, 0.0), squares(levels, 0.0), seen(levels, 0.0);
+          std::vector<std::size_t> first_pick(levels, count);
+          std::vector<bool> spread(levels, false);
           for (std::size_t pick : picks) {
             const double* row = &table[pick * levels];
             for (std::size_t j = 0; j < levels; ++j) {
@@ -120,11 +126,13 @@ nlohmann::json write_tau_statistics(const TauExperiment& experiment, const Merge
               sum[j] += row[j];
               squares[j] += row[j] * row[j];
               seen[j] += 1.0;
+              if (first_pick[j] == count) first_pick[j] = pick;
+              else if (pick != first_pick[j]) spread[j] = true;
             }
           }
           std::vector<TauRow> rows_resampled;
           for (std::size_t j = 0; j < levels; ++j) {
-            if (seen[j] < 2.0) continue;
+            if (!spread[j]) continue;
             const double mean = sum[j] / seen[j];
             const double variance = std::max(0.0, (squares[j] - seen[j] * mean * mean) / (seen[j] - 1.0));
             rows_resampled.push_back({range.lo + static_cast<int>(j), mean, std::sqrt(variance / seen[j]),
