@@ -52,12 +52,8 @@ void lift_hidden(std::vector<Cone>& cones, std::vector<CellIntegrals>& cells, co
 
 }  // namespace
 
-struct ConstraintLinearisation::Factors {
-  std::unique_ptr<KluFactorisation> lu;
-};
-
 ConstraintLinearisation::ConstraintLinearisation(const std::vector<CellIntegrals>& cells)
-    : cells_(cells), factors_(std::make_unique<Factors>()) {
+    : cells_(cells) {
   const int n = static_cast<int>(cells.size());
   std::vector<Eigen::Triplet<double>> entries;
   for (int i = 0; i < n; ++i) {
@@ -68,7 +64,7 @@ ConstraintLinearisation::ConstraintLinearisation(const std::vector<CellIntegrals
   }
   Eigen::SparseMatrix<double> jacobian(n, n);
   jacobian.setFromTriplets(entries.begin(), entries.end());
-  factors_->lu = std::make_unique<KluFactorisation>(jacobian);
+  lu_ = std::make_unique<KluFactorisation>(jacobian);
 }
 
 ConstraintLinearisation::~ConstraintLinearisation() = default;
@@ -76,7 +72,7 @@ ConstraintLinearisation::~ConstraintLinearisation() = default;
 std::vector<double> ConstraintLinearisation::height_correction(const std::vector<double>& materials) const {
   Eigen::VectorXd residual(static_cast<Eigen::Index>(cells_.size()));
   for (std::size_t i = 0; i < cells_.size(); ++i) residual[static_cast<Eigen::Index>(i)] = materials[i] - cells_[i].material;
-  const Eigen::VectorXd step = factors_->lu->solve(residual);
+  const Eigen::VectorXd step = lu_->solve(residual);
   return {step.data(), step.data() + step.size()};
 }
 
@@ -90,7 +86,7 @@ std::vector<double> ConstraintLinearisation::height_rates(const std::vector<doub
     }
     rhs[static_cast<Eigen::Index>(i)] = -rate;
   }
-  const Eigen::VectorXd rates = factors_->lu->solve(rhs);
+  const Eigen::VectorXd rates = lu_->solve(rhs);
   return {rates.data(), rates.data() + rates.size()};
 }
 

@@ -19,6 +19,8 @@
 
 namespace nvs::coarsen2d {
 
+class KluFactorisation;
+
 struct HeightSolve {
   std::vector<CellIntegrals> cells;  // at the solved heights
   int iterations = 0;
@@ -52,9 +54,8 @@ class ConstraintLinearisation {
   std::vector<double> height_rates(const std::vector<double>& apex_velocities) const;
 
  private:
-  struct Factors;
   const std::vector<CellIntegrals>& cells_;
-  std::unique_ptr<Factors> factors_;
+  std::unique_ptr<KluFactorisation> lu_;
 };
 
 }  // namespace nvs::coarsen2d
