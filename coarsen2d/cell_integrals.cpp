@@ -402,9 +402,7 @@ std::vector<CellIntegrals> updated_cells(const std::vector<CellIntegrals>& cells
       std::any_of(cells.begin(), cells.end(), [](const CellIntegrals& c) { return c.hidden; })) {
     return cone_cells(cones, model, options);
   }
-  // Rings of neighbours around the heaps that moved: ring 0 moved, ring 1 is recomputed with them,
-  // rings 2 and 3 complete their graph (a new neighbour after a small change is a neighbour's
-  // neighbour: an edge flip).
+  // Ring 0: the heaps that moved; ring 1: their neighbours, recomputed with them.
   auto change = [&](int j) { return cones[static_cast<std::size_t>(j)].h - previous[static_cast<std::size_t>(j)].h; };
   auto material_change = [&](std::size_t i) {  // to first order
     double dM = cells[i].dM_dh_self * change(static_cast<int>(i));
@@ -420,8 +418,8 @@ std::vector<CellIntegrals> updated_cells(const std::vector<CellIntegrals>& cells
       frontier.push_back(i);
     }
   }
-  constexpr int recomputed_ring = 1, outer_ring = 3;
-  for (int r = 1; r <= outer_ring; ++r) {
+  constexpr int recomputed_ring = 1;
+  for (int r = 1; r <= recomputed_ring; ++r) {
     std::vector<std::size_t> next;
     for (const std::size_t i : frontier) {
       for (const int j : cells[i].neighbours) {
@@ -437,42 +435,15 @@ std::vector<CellIntegrals> updated_cells(const std::vector<CellIntegrals>& cells
   const GaussLegendre& rule = rule_of(options);
   const double partition_radius = partition_radius_of(options);
   std::vector<CellIntegrals> updated = cells;
-  // The recomputed cells from their neighbours before the step, certified against every cone;
-  // failing that, from the Apollonius graph of the local sites.
+  // The recomputed cells from their neighbours before the step, certified against every cone
+  // (a step that hides a heap, or a cell that does not settle, recomputes everything).
   const ApexGrid grid(cones, model.L);
   const double w_max = largest_weight(cones, model.tan_alpha);
-  bool certified = true;
-  for (std::size_t i = 0; i < n && certified; ++i) {
+  for (std::size_t i = 0; i < n; ++i) {
     if (ring[i] < 0 || ring[i] > recomputed_ring) continue;
     updated[i] = CellIntegrals{};
-    certified = certified_cell(static_cast<int>(i), sites, cells[i].neighbours, grid, w_max, model, rule, partition_radius, updated[i]);
-  }
-  if (!certified) {
-    std::vector<int> local;  // heaps of the local graph, by local index
-    for (std::size_t i = 0; i < n; ++i) {
-      if (ring[i] >= 0) local.push_back(static_cast<int>(i));
-    }
-    std::vector<WeightedSite> weighted;
-    for (const int i : local) {
-      const Cone& c = cones[static_cast<std::size_t>(i)];
-      weighted.push_back({c.x, c.y, c.h / model.tan_alpha});
-    }
-    const NeighbourGraph graph = apollonius_neighbours(weighted);
-    std::vector<int> candidates;
-    for (std::size_t k = 0; k < local.size(); ++k) {
-      const auto i = static_cast<std::size_t>(local[k]);
-      if (ring[i] > recomputed_ring) continue;
-      if (graph.hidden[k]) return cone_cells(cones, model, options);
-      candidates.clear();
-      for (const int m : graph.neighbours[k]) candidates.push_back(local[static_cast<std::size_t>(m)]);
-      updated[i] = CellIntegrals{};
-      integrate_cell(static_cast<int>(i), sites, boundary_of(static_cast<int>(i), sites, candidates, model), model, rule,
-                     partition_radius, updated[i]);
-      // A neighbour from the outermost ring means the local graph lacks a site that may bound the cell.
-      // (The graph's neighbours across a wall, outside the box, bound nothing and do not count.)
-      for (const int j : updated[i].neighbours) {
-        if (ring[static_cast<std::size_t>(j)] == outer_ring) return cone_cells(cones, model, options);
-      }
+    if (!certified_cell(static_cast<int>(i), sites, cells[i].neighbours, grid, w_max, model, rule, partition_radius, updated[i])) {
+      return cone_cells(cones, model, options);
     }
   }
   for (std::size_t i = 0; i < n; ++i) {

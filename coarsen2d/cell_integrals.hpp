@@ -59,13 +59,12 @@ std::vector<CellIntegrals> cone_cells_near(const std::vector<Cone>& cones, const
 
 // The cells after the heights changed (apexes unchanged) from `previous`, at which `cells` were
 // computed, to `cones`: the heaps whose height, or whose material to first order, moved by more than
-// `relative_change` of itself, and their neighbours, are recomputed exactly: from their neighbours
-// in `cells`, certified as in cone_cells_near, or else with the Apollonius graph of the sites within
-// three neighbour rings of them; every other cell has its material and
+// `relative_change` of itself, and their neighbours, are recomputed exactly from their neighbours
+// in `cells`, certified as in cone_cells_near; every other cell has its material and
 // moments moved to first order through its height derivatives (error of order relative_change^2;
 // its area, volume and derivatives stay those of `previous`). A Newton step that
 // moves only the heights near a merge then costs a few cells instead of all. Walls only; in a
-// periodic box, or when the local graph reaches the edge of its sites, every cell is recomputed.
+// periodic box, or when a step hides a heap or a cell does not settle, every cell is recomputed.
 std::vector<CellIntegrals> updated_cells(const std::vector<CellIntegrals>& cells, const std::vector<Cone>& previous,
                                          const std::vector<Cone>& cones, const ConeModel& model, double relative_change,
                                          const CellOptions& options = {});
