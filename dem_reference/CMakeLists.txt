@@ -10,3 +10,6 @@ option(NVS_PORTABLE "build the DEM engine for a generic x86-64 (no -march=native
 if(NOT NVS_PORTABLE)
   target_compile_options(nvs_dem_reference PRIVATE -march=native)
 endif()
+# GCC 12's <experimental/simd> sqrt passes an unset masked-off operand to the AVX-512 intrinsic and
+# warns about its own header at every instantiation; the value is never read.
+set_source_files_properties(simulation.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)

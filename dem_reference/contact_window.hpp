@@ -12,24 +12,34 @@
 // Both are exact for an overlap linear in time over the interval, and equal the plain forces once the
 // contact is more than half a step old. They hold on both sides of a contact: an approaching pair
 // with delta < 0 touches in the interval's second half, a separating one touched in its first.
+// dt = 0 (the first force evaluation of a run, which advances nothing) gives the plain forces.
+// Written for one contact (T = double) or a lane of contacts (T = Lanes, lanes.hpp).
 #pragma once
 
-#include <algorithm>
+#include "dem_reference/lanes.hpp"
+
 #include <cmath>
 
 namespace nvs::dem {
 
+template <class T>
 struct ContactWindow {
-  double elastic_overlap = 0.0;  // delta_eff
-  double dashpot_weight = 0.0;   // w
-  bool touching() const { return dashpot_weight > 0.0; }
+  T elastic_overlap{};  // delta_eff
+  T dashpot_weight{};   // w; 0 where the contact exerts no force in this step
 };
 
-inline ContactWindow contact_window(double overlap, double normal_speed, double dt) {
-  const double u = 0.5 * std::abs(normal_speed) * dt;
-  if (overlap >= u) return {overlap, 1.0};
-  if (overlap <= -u) return {0.0, 0.0};
-  return {(overlap + u) * (overlap + u) / (4.0 * u), std::clamp(0.5 + 0.5 * overlap / u, 0.0, 1.0)};
+template <class T>
+ContactWindow<T> contact_window(const T& overlap, const T& normal_speed, double dt) {
+  using std::abs;
+  const T zero(0.0), one(1.0);
+  if (dt == 0.0) return {choose(overlap > zero, overlap, zero), choose(overlap > zero, one, zero)};
+  const T u = 0.5 * dt * abs(normal_speed);
+  // The partial cases divide by u; where u = 0 they are not chosen.
+  const T partial_overlap = (overlap + u) * (overlap + u) / (4.0 * u);
+  const T w = 0.5 + 0.5 * overlap / u;
+  const T partial_weight = choose(w < zero, zero, choose(w > one, one, w));
+  return {choose(overlap >= u, overlap, choose(overlap <= -u, zero, partial_overlap)),
+          choose(overlap >= u, one, choose(overlap <= -u, zero, partial_weight))};
 }
 
 }  // namespace nvs::dem

@@ -6,8 +6,10 @@ namespace nvs::dem {
 struct HookeNormal {
   double k_n = 0.0;  // N/m
 
-  double force(double overlap) const { return k_n * overlap; }
-  double energy(double overlap) const { return 0.5 * k_n * overlap * overlap; }
+  template <class T>
+  T force(const T& overlap) const { return k_n * overlap; }
+  template <class T>
+  T energy(const T& overlap) const { return 0.5 * k_n * overlap * overlap; }
 };
 
 }  // namespace nvs::dem

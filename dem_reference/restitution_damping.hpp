@@ -18,8 +18,10 @@ struct RestitutionDamping {
     return {2.0 * restitution_damping_factor(m.e_n) * std::sqrt(m.k_n),
             2.0 * restitution_damping_factor(m.e_t) * std::sqrt(2.0 / 7.0 * tangential_stiffness(m))};
   }
-  double normal(double sqrt_m_eff) const { return normal_factor * sqrt_m_eff; }
-  double tangential(double sqrt_m_eff) const { return tangential_factor * sqrt_m_eff; }
+  template <class T>
+  T normal(const T& sqrt_m_eff) const { return normal_factor * sqrt_m_eff; }
+  template <class T>
+  T tangential(const T& sqrt_m_eff) const { return tangential_factor * sqrt_m_eff; }
 };
 
 }  // namespace nvs::dem

@@ -1,12 +1,33 @@
 #include "dem_reference/simulation.hpp"
 
 #include "common/error.hpp"
-#include "dem_reference/contact_window.hpp"
+#include "dem_reference/contact_batch.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 namespace nvs::dem {
+
+// One thread's contacts of the block it is working on (reused from block to block): the walls and
+// the listed pairs within reach of each particle, in the order found.
+struct Simulation::ContactScratch {
+  ContactBatch walls, pairs;
+  PairGeometry geometry;
+  std::vector<std::uint32_t> wall_surface, pair_index;  // which surface; which listed pair
+  std::vector<Vec3> wall_velocity;                      // of the surface at the contact
+  std::vector<std::uint32_t> wall_end, pair_end;        // per particle: one past its last contact
+
+  void clear() {
+    walls.clear();
+    pairs.clear();
+    geometry.clear();
+    wall_surface.clear();
+    pair_index.clear();
+    wall_velocity.clear();
+    wall_end.clear();
+    pair_end.clear();
+  }
+};
 
 Simulation::Simulation(Particles particles, std::vector<PlaneWall> walls, std::optional<FlexiblePlate> plate,
                        const ContactMaterial& material, const EngineSettings& settings)
@@ -27,6 +48,7 @@ Simulation::Simulation(Particles particles, std::vector<PlaneWall> walls, std::o
   motion_.resize(n);
   tallies_.resize((n + particles_per_block - 1) / particles_per_block);
   team_ = std::make_unique<WorkerTeam>(std::max(1u, settings_.threads));
+  for (std::size_t k = 0; k < team_->size(); ++k) scratch_.push_back(std::make_unique<ContactScratch>());
   scatter_ = team_->size() == 1;
   reaction_force_.assign(n, Vec3{});
   reaction_torque_.assign(n, Vec3{});
@@ -137,16 +159,20 @@ void Simulation::sync_contact_flags() {
   auto nonzero = [](const Vec3& v) { return v.x != 0.0 || v.y != 0.0 || v.z != 0.0; };
   pair_active_.resize(pairs);
   pair_sqrt_m_eff_.resize(pairs);
+  pair_inv_diameter_.resize(pairs);
   const Particles& p = state_.particles;
   const NeighbourList& nl = state_.neighbours;
   for (std::size_t i = 0; i + 1 < nl.row_start.size(); ++i) {
     for (std::uint32_t q = nl.row_start[i]; q < nl.row_start[i + 1]; ++q) {
       const double mi = p.mass[i], mj = p.mass[nl.partner[q]];
       pair_sqrt_m_eff_[q] = std::sqrt(mi * mj / (mi + mj));
+      pair_inv_diameter_[q] = 0.5 / std::min(p.radius[i], p.radius[nl.partner[q]]);
     }
   }
   for (std::size_t q = 0; q < pairs; ++q) pair_active_[q] = nonzero(state_.neighbours.stretch[q]) ? 1 : 0;
   const std::size_t n = state_.particles.size(), s = surface_count();
+  sqrt_mass_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) sqrt_mass_[i] = std::sqrt(p.mass[i]);
   wall_active_.assign(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t w = 0; w < s; ++w) {
@@ -156,70 +182,64 @@ void Simulation::sync_contact_flags() {
   split_blocks();
 }
 
-void Simulation::forces_on_block(std::size_t block, double spring_dt) {
+// The forces of one block in three passes: find the contacts that can act (scalar: a distance or
+// plane test each), evaluate them lane by lane (contact_batch.hpp), and add them up per particle in
+// the order found (walls, then pairs by partner).
+void Simulation::forces_on_block(std::size_t block, double spring_dt, ContactScratch& scratch) {
+  BlockTally tally;
+  const std::size_t end = block_end(block);
+  for (std::size_t first = block * particles_per_block; first < end; first += particles_per_batch) {
+    forces_on_particles(first, std::min(end, first + particles_per_batch), spring_dt, scratch, tally);
+  }
+  tally.max_displacement2 = tallies_[block].max_displacement2;
+  tally.speed_bound = tallies_[block].speed_bound;
+  tallies_[block] = tally;
+}
+
+void Simulation::forces_on_particles(std::size_t first, std::size_t last, double spring_dt, ContactScratch& scratch,
+                                     BlockTally& tally) {
   Particles& p = state_.particles;
   NeighbourList& nl = state_.neighbours;
-  BlockTally tally;
   const double t = state_.time;
-  const Vec3 g = effective_gravity(t);
-  const Vec3 frame_force_per_mass = g - settings_.gravity;
   const std::size_t s = surface_count();
+  scratch.clear();
   // A contact can act in this step only if its gap is below half a step's travel (contact_window):
   // with no particle faster than speed_bound_ (L1 norm), a pair's gap must be below dt speed_bound_.
   const double pair_reach = spring_dt * speed_bound_;
-  for (std::size_t i = block * particles_per_block; i < block_end(block); ++i) {
+  for (std::size_t i = first; i < last; ++i) {
     const Placement& pi = placement_[i];
     const Motion& ki = motion_[i];
-    const Vec3 xi{pi.x, pi.y, pi.z}, vi = ki.v_step, wi = ki.w_step;
-    const double ri = pi.r, mi = p.mass[i];
-    Vec3 f = mi * g, torque{};
-    tally.boundary_work += spring_dt * dot(mi * frame_force_per_mass, vi);
+    const Vec3 xi{pi.x, pi.y, pi.z};
+    const double ri = pi.r;
     std::uint32_t& touching = wall_active_[i];
-
-    auto touch_surface = [&](std::size_t w, const Vec3& inward, double overlap, const Vec3& surface_velocity) {
-      const std::uint32_t bit = 1u << w;
-      Vec3& stretch = state_.wall_stretch[i * s + w];
-      const Vec3 n = -inward;
-      const Vec3 vc = vi + cross(wi, ri * n) - surface_velocity;
-      const double v_n = dot(vc, n);
-      const ContactWindow window = spring_dt > 0.0 ? contact_window(overlap, v_n, spring_dt)
-                                                   : ContactWindow{std::max(overlap, 0.0), overlap > 0.0 ? 1.0 : 0.0};
-      const double sqrt_mi = std::sqrt(mi);
-      if (overlap <= 0.0) {
-        if (touching & bit) stretch = {};
-        touching &= ~bit;
-        if (!window.touching()) return;
-        const ContactForce cf = law_.opening_or_closing({n, overlap, vc, vc, sqrt_mi, window.elastic_overlap, window.dashpot_weight});
-        f += cf.force;
-        tally.dissipated += spring_dt * cf.dissipated_power;
-        tally.boundary_work += spring_dt * dot(cf.force, surface_velocity);
-        return;
-      }
-      touching |= bit;
-      const Vec3 vc_half = ki.v_half + cross(ki.w_half, ri * n) - surface_velocity;
-      const ContactKinematics c{n, overlap, vc, vc_half, sqrt_mi, window.elastic_overlap, window.dashpot_weight};
-      const ContactForce cf = law_.evaluate(c, stretch, spring_dt);
-      f += cf.force;
-      torque += ri * cross(n, cf.tangential);
-      tally.dissipated += spring_dt * cf.dissipated_power;
-      tally.boundary_work += spring_dt * dot(cf.force, surface_velocity);
-      tally.stored += cf.stored_energy;
-      tally.max_overlap = std::max(tally.max_overlap, overlap / (2.0 * ri));
-      ++tally.contacts;
-    };
     auto untouch = [&](std::size_t w) {
       const std::uint32_t bit = 1u << w;
       if (touching & bit) state_.wall_stretch[i * s + w] = {};
       touching &= ~bit;
+    };
+    auto add_surface = [&](std::size_t w, const Vec3& inward, double overlap, const Vec3& surface_velocity) {
+      const auto [c, k] = scratch.walls.append();
+      const Vec3 n = -inward, arm = ri * n;
+      const Vec3 vc = ki.v_step + cross(ki.w_step, arm) - surface_velocity;
+      const Vec3 vh = ki.v_half + cross(ki.w_half, arm) - surface_velocity;
+      const Vec3& stretch = state_.wall_stretch[i * s + w];
+      c.nx[k] = n.x; c.ny[k] = n.y; c.nz[k] = n.z; c.overlap[k] = overlap;
+      c.vx[k] = vc.x; c.vy[k] = vc.y; c.vz[k] = vc.z;
+      c.hx[k] = vh.x; c.hy[k] = vh.y; c.hz[k] = vh.z;
+      c.sqrt_m_eff[k] = sqrt_mass_[i];
+      c.inv_diameter[k] = 0.5 / ri;
+      c.sx[k] = stretch.x; c.sy[k] = stretch.y; c.sz[k] = stretch.z;
+      scratch.wall_surface.push_back(static_cast<std::uint32_t>(w));
+      scratch.wall_velocity.push_back(surface_velocity);
     };
     for (std::size_t w = 0; w < walls_.size(); ++w) {
       const SurfaceNow& wall = walls_now_[w];
       const double overlap = ri - dot(xi - wall.point, wall.inward);
       if (overlap <= -0.5 * spring_dt * (speed_bound_ + wall.speed_bound)) {
         untouch(w);
-        continue;
+      } else {
+        add_surface(w, wall.inward, overlap, wall.velocity);
       }
-      touch_surface(w, wall.inward, overlap, wall.velocity);
     }
     if (plate_) {
       // A bead this high cannot touch in this step: its gap along the local normal,
@@ -232,73 +252,95 @@ void Simulation::forces_on_block(std::size_t block, double spring_dt) {
         const SurfacePoint sp = plate_->at(xi.x, xi.y, t);
         const double cos_theta = 1.0 / std::sqrt(1.0 + sp.slope_x * sp.slope_x + sp.slope_y * sp.slope_y);
         const Vec3 inward{-sp.slope_x * cos_theta, -sp.slope_y * cos_theta, cos_theta};
-        touch_surface(walls_.size(), inward, ri - (xi.z - sp.height) * cos_theta, {0.0, 0.0, sp.vertical_velocity});
+        add_surface(walls_.size(), inward, ri - (xi.z - sp.height) * cos_theta, {0.0, 0.0, sp.vertical_velocity});
       }
     }
+    scratch.wall_end.push_back(static_cast<std::uint32_t>(scratch.walls.size()));
 
     if (settings_.particle_contacts) {
       for (std::uint32_t q = nl.row_start[i]; q < nl.row_start[i + 1]; ++q) {
         const std::uint32_t j = nl.partner[q];
         const Placement& pj = placement_[j];
         const double dx = pj.x - xi.x, dy = pj.y - xi.y, dz = pj.z - xi.z;
-        const double rj = pj.r, rsum = ri + rj;
+        const double rsum = ri + pj.r;
         const double dist2 = dx * dx + dy * dy + dz * dz, reach = rsum + pair_reach;
-        std::uint8_t& active = pair_active_[q];
         if (dist2 >= reach * reach) {
-          if (active) nl.stretch[q] = {};
-          active = 0;
+          if (pair_active_[q]) nl.stretch[q] = {};
+          pair_active_[q] = 0;
           continue;
         }
-        const Vec3 d{dx, dy, dz};
-        const double dist = std::sqrt(dist2);
-        const Vec3 n = (1.0 / dist) * d;
         const Motion& kj = motion_[j];
-        const Vec3 vc = vi - kj.v_step + cross(ri * wi + rj * kj.w_step, n);
-        const double overlap = rsum - dist;
-        const ContactWindow window = spring_dt > 0.0 ? contact_window(overlap, dot(vc, n), spring_dt)
-                                                     : ContactWindow{std::max(overlap, 0.0), overlap > 0.0 ? 1.0 : 0.0};
-        if (overlap <= 0.0) {
-          if (active) nl.stretch[q] = {};
-          active = 0;
-          if (!window.touching()) continue;
-          const ContactForce cf =
-              law_.opening_or_closing({n, overlap, vc, vc, pair_sqrt_m_eff_[q], window.elastic_overlap, window.dashpot_weight});
-          f += cf.force;
-          if (scatter_) {
-            reaction_force_[j] -= cf.force;
-            reaction_torque_[j] += rj * Vec3{};
-          } else {
-            pair_force_[q] = {cf.force, {}};
-          }
-          active = 2;  // force only, no spring
-          tally.dissipated += spring_dt * cf.dissipated_power;
-          continue;
-        }
-        const Vec3 vc_half = ki.v_half - kj.v_half + cross(ri * ki.w_half + rj * kj.w_half, n);
-        const ContactKinematics c{n, overlap, vc, vc_half, pair_sqrt_m_eff_[q], window.elastic_overlap, window.dashpot_weight};
-        const ContactForce cf = law_.evaluate(c, nl.stretch[q], spring_dt);
-        const Vec3 arm = cross(n, cf.tangential);
-        f += cf.force;
-        torque += ri * arm;
-        if (scatter_) {
-          reaction_force_[j] -= cf.force;
-          reaction_torque_[j] += rj * arm;
-        } else {
-          pair_force_[q] = {cf.force, arm};
-        }
-        active = 1;
-        tally.dissipated += spring_dt * cf.dissipated_power;
-        tally.stored += cf.stored_energy;
-        tally.max_overlap = std::max(tally.max_overlap, overlap / (2.0 * std::min(ri, rj)));
-        ++tally.contacts;
+        const auto [g, k] = scratch.geometry.append();
+        const auto [c, kc] = scratch.pairs.append();
+        g.dx[k] = dx; g.dy[k] = dy; g.dz[k] = dz; g.radius_sum[k] = rsum;
+        const Vec3 dv = ki.v_step - kj.v_step, rw = ri * ki.w_step + pj.r * kj.w_step;
+        const Vec3 dh = ki.v_half - kj.v_half, rh = ri * ki.w_half + pj.r * kj.w_half;
+        g.dvx[k] = dv.x; g.dvy[k] = dv.y; g.dvz[k] = dv.z; g.rwx[k] = rw.x; g.rwy[k] = rw.y; g.rwz[k] = rw.z;
+        g.dhx[k] = dh.x; g.dhy[k] = dh.y; g.dhz[k] = dh.z; g.rhx[k] = rh.x; g.rhy[k] = rh.y; g.rhz[k] = rh.z;
+        c.sqrt_m_eff[kc] = pair_sqrt_m_eff_[q];
+        c.inv_diameter[kc] = pair_inv_diameter_[q];
+        c.sx[kc] = nl.stretch[q].x; c.sy[kc] = nl.stretch[q].y; c.sz[kc] = nl.stretch[q].z;
+        scratch.pair_index.push_back(q);
+      }
+    }
+    scratch.pair_end.push_back(static_cast<std::uint32_t>(scratch.pairs.size()));
+  }
+
+  pair_kinematics(scratch.geometry, scratch.pairs);
+  const ContactTally on_walls = evaluate_contacts(law_, scratch.walls, spring_dt);
+  const ContactTally on_pairs = evaluate_contacts(law_, scratch.pairs, spring_dt);
+
+  tally.dissipated += spring_dt * (on_walls.dissipated_power + on_pairs.dissipated_power);
+  tally.stored += on_walls.stored_energy + on_pairs.stored_energy;
+  tally.max_overlap = std::max({tally.max_overlap, on_walls.max_overlap_fraction, on_pairs.max_overlap_fraction});
+  tally.contacts += on_walls.contacts + on_pairs.contacts;
+  const Vec3 g = effective_gravity(t);
+  const Vec3 frame_force_per_mass = g - settings_.gravity;
+  std::size_t wall_k = 0, pair_k = 0;
+  for (std::size_t i = first; i < last; ++i) {
+    const double ri = placement_[i].r, mi = p.mass[i];
+    Vec3 f = mi * g, torque{};
+    tally.boundary_work += spring_dt * dot(mi * frame_force_per_mass, motion_[i].v_step);
+    for (const std::size_t end = scratch.wall_end[i - first]; wall_k < end; ++wall_k) {
+      const auto [cw, l] = scratch.walls.at(wall_k);
+      const std::size_t w = scratch.wall_surface[wall_k];
+      const std::uint32_t bit = 1u << w;
+      state_.wall_stretch[i * s + w] = {cw.sx[l], cw.sy[l], cw.sz[l]};
+      if (cw.overlap[l] > 0.0) {
+        wall_active_[i] |= bit;
+      } else {
+        wall_active_[i] &= ~bit;
+      }
+      if (cw.weight[l] == 0.0) continue;
+      const Vec3 force{cw.fx[l], cw.fy[l], cw.fz[l]};
+      f += force;
+      torque += ri * Vec3{cw.ax[l], cw.ay[l], cw.az[l]};
+      tally.boundary_work += spring_dt * dot(force, scratch.wall_velocity[wall_k]);
+    }
+    for (const std::size_t end = scratch.pair_end[i - first]; pair_k < end; ++pair_k) {
+      const auto [cp, l] = scratch.pairs.at(pair_k);
+      const std::uint32_t q = scratch.pair_index[pair_k];
+      nl.stretch[q] = {cp.sx[l], cp.sy[l], cp.sz[l]};
+      if (cp.weight[l] == 0.0) {
+        pair_active_[q] = 0;
+        continue;
+      }
+      pair_active_[q] = cp.overlap[l] > 0.0 ? 1 : 2;  // 2: force only, no spring
+      const Vec3 force{cp.fx[l], cp.fy[l], cp.fz[l]};
+      const Vec3 arm{cp.ax[l], cp.ay[l], cp.az[l]};
+      f += force;
+      torque += ri * arm;
+      if (scatter_) {
+        const std::uint32_t j = nl.partner[q];
+        reaction_force_[j] -= force;
+        reaction_torque_[j] += placement_[j].r * arm;
+      } else {
+        pair_force_[q] = {force, arm};
       }
     }
     p.fx[i] = f.x; p.fy[i] = f.y; p.fz[i] = f.z;
     p.tx[i] = torque.x; p.ty[i] = torque.y; p.tz[i] = torque.z;
   }
-  tally.max_displacement2 = tallies_[block].max_displacement2;
-  tally.speed_bound = tallies_[block].speed_bound;
-  tallies_[block] = tally;
 }
 
 void Simulation::gather_and_kick_block(std::size_t block, bool gather) {
@@ -366,7 +408,7 @@ void Simulation::compute_forces(double spring_dt) {
   }
   speed_bound_ = 0.0;
   for (const auto& tally : tallies_) speed_bound_ = std::max(speed_bound_, tally.speed_bound);
-  for_each_block([&](std::size_t b) { forces_on_block(b, spring_dt); });
+  for_each_block([&](std::size_t b, std::size_t thread) { forces_on_block(b, spring_dt, *scratch_[thread]); });
   for_each_block([&](std::size_t b) { gather_and_kick_block(b, settings_.particle_contacts); });
   double max_overlap = 0.0, stored = 0.0;
   long long contacts = 0;

@@ -10,7 +10,8 @@
 // box gravity is replaced by g - a_box(t) and the walls stand still (exact for a rigid box).
 // The force loop runs over fixed blocks of particles: each pair's force is computed once, on the
 // block of its first particle, and gathered by its second in a fixed order, so the trajectory is
-// bit-for-bit the same on any number of threads. The gas phase (a later issue) adds a force per
+// bit-for-bit the same on any number of threads. Within a block the contacts that can act are
+// collected first and the contact law is evaluated on SIMD lanes of them (contact_batch.hpp). The gas phase (a later issue) adds a force per
 // particle in the same loop and a grid the scene owns; nothing here depends on it.
 // Outputs: the state, the energy budget (kinetic, potential, stored, dissipated, boundary work),
 // the largest overlap and the contact count.
@@ -26,6 +27,7 @@
 
 #include <memory>
 #include <optional>
+#include <type_traits>
 #include <vector>
 
 namespace nvs::dem {
@@ -94,7 +96,9 @@ class Simulation {
     long long contacts = 0;
   };
   void compute_forces(double spring_dt);
-  void forces_on_block(std::size_t block, double spring_dt);
+  struct ContactScratch;
+  void forces_on_block(std::size_t block, double spring_dt, ContactScratch& scratch);
+  void forces_on_particles(std::size_t first, std::size_t last, double spring_dt, ContactScratch& scratch, BlockTally& tally);
   void gather_and_kick_block(std::size_t block, bool gather);
   void kick_drift_block(std::size_t block);
   void rebuild_neighbours();
@@ -108,10 +112,18 @@ class Simulation {
   };
   void sync_contact_flags();
   void split_blocks();
+  // task(block) or task(block, thread); `thread` numbers the contiguous run of blocks, which one
+  // thread works through at a time (its scratch space).
   template <class Task>
   void for_each_block(const Task& task) {
     team_->for_each_block(segments_.size() - 1, [&](std::size_t t) {
-      for (std::size_t b = segments_[t]; b < segments_[t + 1]; ++b) task(b);
+      for (std::size_t b = segments_[t]; b < segments_[t + 1]; ++b) {
+        if constexpr (std::is_invocable_v<Task, std::size_t, std::size_t>) {
+          task(b, t);
+        } else {
+          task(b);
+        }
+      }
     });
   }
   std::vector<std::size_t> segments_;  // thread t runs blocks [segments_[t], segments_[t + 1])
@@ -123,7 +135,9 @@ class Simulation {
   // Whether a pair had a force (1: contact, 2: opening or closing, 0: none) and which surfaces a
   // particle touched in the last step: only these springs need resetting and gathering.
   std::vector<std::uint8_t> pair_active_;
-  std::vector<double> pair_sqrt_m_eff_;  // sqrt(m_i m_j / (m_i + m_j)) of each listed pair
+  std::vector<double> pair_sqrt_m_eff_;    // sqrt(m_i m_j / (m_i + m_j)) of each listed pair
+  std::vector<double> pair_inv_diameter_;  // 1 / (2 min(R_i, R_j)) of each listed pair
+  std::vector<double> sqrt_mass_;          // of each particle (its sqrt(m_eff) against a wall)
   aligned_vector<std::uint32_t> wall_active_;
   std::optional<FlexiblePlate> plate_;
   SpringDashpotLaw law_;
@@ -155,9 +169,12 @@ class Simulation {
   bool scatter_ = false;
   aligned_vector<Vec3> reaction_force_, reaction_torque_;
   std::unique_ptr<WorkerTeam> team_;
+  std::vector<std::unique_ptr<ContactScratch>> scratch_;  // one per thread
 };
 
-// Number of particles per block of the force loop (fixed: it sets the summation order).
+// Number of particles per block of the force loop (fixed: it sets the summation order), and per
+// batch of contacts evaluated together within a block (its contacts stay in the first-level cache).
 inline constexpr std::size_t particles_per_block = 64;
+inline constexpr std::size_t particles_per_batch = 16;
 
 }  // namespace nvs::dem

@@ -4,9 +4,10 @@
 // current tangent plane (keeping its length, so a rolling pair does not lose stored energy), and
 // gives F_t = -k_t xi - eta_t v_t. When |F_t| > mu |F_n| the contact slides: F_t is cut to
 // mu |F_n| and xi is reset to the stretch that force implies, xi = -(F_t + eta_t v_t) / k_t.
+// Written for one contact or a lane of contacts (T = double or Lanes): the cases are selections.
 #pragma once
 
-#include "dem_reference/vec3.hpp"
+#include "dem_reference/lanes.hpp"
 
 #include <cmath>
 
@@ -20,40 +21,38 @@ struct CundallStrackTangential {
   CundallStrackTangential(double stiffness, double friction)
       : k_t(stiffness), mu(friction), inv_k_t(stiffness > 0.0 ? 1.0 / stiffness : 0.0) {}
 
+  template <class T>
   struct Result {
-    Vec3 force;
-    double dissipated_power = 0.0;
-    double stored_energy = 0.0;
+    Vector3<T> force;
+    T dissipated_power{};
+    T stored_energy{};
   };
 
   // v_t: tangential contact velocity at the step (for the dashpot); stretching: at the half step.
-  Result force(Vec3& stretch, const Vec3& normal, const Vec3& v_t, const Vec3& stretching, double eta_t,
-               double normal_force, double dt) const {
+  template <class T>
+  Result<T> force(Vector3<T>& stretch, const Vector3<T>& normal, const Vector3<T>& v_t, const Vector3<T>& stretching,
+                  const T& eta_t, const T& normal_force, double dt) const {
+    using std::abs;
+    using std::sqrt;
+    const T zero(0.0), one(1.0);
     stretch += dt * stretching;
-    const double length2_before = norm_squared(stretch);
-    if (length2_before > 0.0) {
-      // Projecting out the normal part s = xi.n shortens xi by the factor sqrt(1 - x), x = s^2/|xi|^2;
-      // the contact turns little in a step (x ~ (omega dt)^2), where the series of 1/sqrt(1 - x)
-      // to x^2 is exact to rounding (x < 1e-5 leaves ~x^3 < 1e-15).
-      constexpr double series_limit = 1e-5;
-      const double s_n = dot(stretch, normal);
-      const double x = s_n * s_n / length2_before;
-      stretch -= s_n * normal;
-      if (x < series_limit) {
-        stretch *= 1.0 + x * (0.5 + 0.375 * x);
-      } else if (x < 1.0) {
-        stretch *= 1.0 / std::sqrt(1.0 - x);
-      }
-    }
-    Vec3 f = -(k_t * stretch + eta_t * v_t);
-    const double limit = mu * std::abs(normal_force);
-    const double magnitude2 = norm_squared(f);
-    if (magnitude2 > limit * limit) {
-      f *= limit / std::sqrt(magnitude2);
-      stretch = -inv_k_t * (f + eta_t * v_t);
-      return {f, -dot(f, v_t), 0.5 * k_t * norm_squared(stretch)};
-    }
-    return {f, eta_t * norm_squared(v_t), 0.5 * k_t * norm_squared(stretch)};
+    const T length2_before = norm_squared(stretch);
+    // Projecting out the normal part s = xi.n shortens xi by the factor sqrt(1 - x), x = s^2/|xi|^2;
+    // the contact turns little in a step (x ~ (omega dt)^2), where the series of 1/sqrt(1 - x)
+    // to x^2 is exact to rounding (x < 1e-5 leaves ~x^3 < 1e-15). A spring with no length left
+    // after the projection (x = 1) stays as it is.
+    constexpr double series_limit = 1e-5;
+    const T s_n = dot(stretch, normal);
+    const T x = choose(length2_before > zero, s_n * s_n / length2_before, zero);
+    stretch -= s_n * normal;
+    stretch *= choose(x < series_limit, one + x * (0.5 + 0.375 * x), choose(x < one, one / sqrt(one - x), one));
+    Vector3<T> f = -(k_t * stretch + eta_t * v_t);
+    const T limit = mu * abs(normal_force);
+    const T magnitude2 = norm_squared(f);
+    const auto sliding = magnitude2 > limit * limit;
+    f = choose(sliding, (limit / sqrt(magnitude2)) * f, f);
+    stretch = choose(sliding, -inv_k_t * (f + eta_t * v_t), stretch);
+    return {f, choose(sliding, -dot(f, v_t), eta_t * norm_squared(v_t)), 0.5 * k_t * norm_squared(stretch)};
   }
 };
 

@@ -1,30 +1,44 @@
-// A 3-vector of doubles for the DEM engine's geometry (contact normals, relative velocities,
-// torques). Plain value type; the particle arrays themselves are stored per component
-// (particles.hpp) so the hot loops stream through memory.
+// A 3-vector for the DEM engine's geometry (contact normals, relative velocities, torques). Plain
+// value type over its component: double for one contact (Vec3), or a SIMD vector of doubles for a
+// lane of contacts at once (contact_batch.hpp), so the contact laws are written once for both. The
+// particle arrays themselves are stored per component (particles.hpp) so the hot loops stream
+// through memory.
 #pragma once
 
 #include <cmath>
+#include <type_traits>
 
 namespace nvs::dem {
 
-struct Vec3 {
-  double x = 0.0, y = 0.0, z = 0.0;
+template <class T>
+struct Vector3 {
+  T x{}, y{}, z{};
 
-  Vec3& operator+=(const Vec3& o) { x += o.x; y += o.y; z += o.z; return *this; }
-  Vec3& operator-=(const Vec3& o) { x -= o.x; y -= o.y; z -= o.z; return *this; }
-  Vec3& operator*=(double s) { x *= s; y *= s; z *= s; return *this; }
+  Vector3& operator+=(const Vector3& o) { x += o.x; y += o.y; z += o.z; return *this; }
+  Vector3& operator-=(const Vector3& o) { x -= o.x; y -= o.y; z -= o.z; return *this; }
+  Vector3& operator*=(const std::type_identity_t<T>& s) { x *= s; y *= s; z *= s; return *this; }
 };
 
-inline Vec3 operator+(Vec3 a, const Vec3& b) { return a += b; }
-inline Vec3 operator-(Vec3 a, const Vec3& b) { return a -= b; }
-inline Vec3 operator-(const Vec3& a) { return {-a.x, -a.y, -a.z}; }
-inline Vec3 operator*(double s, Vec3 a) { return a *= s; }
-inline Vec3 operator*(Vec3 a, double s) { return a *= s; }
-inline double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-inline Vec3 cross(const Vec3& a, const Vec3& b) {
+using Vec3 = Vector3<double>;
+
+template <class T>
+Vector3<T> operator+(Vector3<T> a, const Vector3<T>& b) { return a += b; }
+template <class T>
+Vector3<T> operator-(Vector3<T> a, const Vector3<T>& b) { return a -= b; }
+template <class T>
+Vector3<T> operator-(const Vector3<T>& a) { return {-a.x, -a.y, -a.z}; }
+template <class T>
+Vector3<T> operator*(const std::type_identity_t<T>& s, Vector3<T> a) { return a *= s; }
+template <class T>
+Vector3<T> operator*(Vector3<T> a, const std::type_identity_t<T>& s) { return a *= s; }
+template <class T>
+T dot(const Vector3<T>& a, const Vector3<T>& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+template <class T>
+Vector3<T> cross(const Vector3<T>& a, const Vector3<T>& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
-inline double norm_squared(const Vec3& a) { return dot(a, a); }
+template <class T>
+T norm_squared(const Vector3<T>& a) { return dot(a, a); }
 inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
 
 }  // namespace nvs::dem

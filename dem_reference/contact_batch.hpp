@@ -1,0 +1,128 @@
+// The contacts of one block of particles, laid out for the vector units. The force loop
+// (simulation.cpp) collects every particle pair and wall close enough to act in the step, writes
+// what the contact law needs per component into contiguous arrays, and evaluates the law
+// (contact_law.hpp, thesis eq. 2.5-2.7) on whole SIMD lanes of contacts (lanes.hpp), with no branch
+// per contact: the law's cases (closing, opening, sticking, sliding) are per-lane selections.
+//   PairGeometry  -> pair_kinematics  -> ContactBatch   for particle pairs: the centre distance,
+//                                                        normal and contact-point velocities;
+//   ContactBatch  -> evaluate_contacts                  window, law and tallies, for pairs and walls.
+// The results (force on the particle, n x F_t, the updated spring, the dashpot weight) are read
+// back per contact in the order they were written, so each particle's force is summed in a fixed
+// order and the trajectory does not depend on the number of threads.
+#pragma once
+
+#include "dem_reference/cache_aligned.hpp"
+#include "dem_reference/contact_window.hpp"
+#include "dem_reference/lanes.hpp"
+
+#include <algorithm>
+#include <cstddef>
+
+namespace nvs::dem {
+
+// A batch of contacts stored lane by lane: `Lane` holds lane_count contacts, each quantity in a
+// SIMD register's worth of contiguous doubles, so the writer has one base address and the vector
+// code loads whole registers.
+template <class Lane>
+class LaneBatch {
+ public:
+  struct Slot {
+    Lane& lane;
+    std::size_t l;  // the contact's place in its lane
+  };
+  std::size_t size() const { return size_; }
+  std::size_t lane_total() const { return (size_ + lane_count - 1) / lane_count; }
+  void clear() { size_ = 0; }
+  Slot append() {
+    if (size_ == lanes_.size() * lane_count) lanes_.resize(std::max<std::size_t>(2 * lanes_.size(), 16));
+    const std::size_t k = size_++;
+    return {lanes_[k / lane_count], k % lane_count};
+  }
+  Lane& lane(std::size_t g) { return lanes_[g]; }
+  const Lane& lane(std::size_t g) const { return lanes_[g]; }
+  Slot at(std::size_t k) { return {lanes_[k / lane_count], k % lane_count}; }
+
+ private:
+  aligned_vector<Lane> lanes_;
+  std::size_t size_ = 0;
+};
+
+using LaneArray = double[lane_count];
+inline Lanes load(const LaneArray& a) { return Lanes(a, stdx::vector_aligned); }
+inline Vector3<Lanes> load(const LaneArray& x, const LaneArray& y, const LaneArray& z) { return {load(x), load(y), load(z)}; }
+inline void store(const Lanes& v, LaneArray& a) { v.copy_to(a, stdx::vector_aligned); }
+inline void store(const Vector3<Lanes>& v, LaneArray& x, LaneArray& y, LaneArray& z) {
+  store(v.x, x);
+  store(v.y, y);
+  store(v.z, z);
+}
+
+// What the contact law reads and writes, for lane_count contacts.
+struct alignas(64) ContactLane {
+  // In: unit normal (particle -> partner), overlap, contact-point velocity at the step and at the
+  // half step, sqrt(m_eff), 1 / (2 R_min) (for the overlap as a fraction of a diameter).
+  LaneArray nx, ny, nz, overlap, vx, vy, vz, hx, hy, hz, sqrt_m_eff, inv_diameter;
+  LaneArray sx, sy, sz;  // in and out: the tangential spring
+  // Out: the force on the particle, n x F_t (the torque per radius) and the dashpot weight
+  // (0: the contact exerts no force in this step).
+  LaneArray fx, fy, fz, ax, ay, az, weight;
+};
+using ContactBatch = LaneBatch<ContactLane>;
+
+// Particle pairs as the force loop finds them: d = x_j - x_i, R_i + R_j, and the translational and
+// rotational velocities that make up the contact-point velocity,
+//   v_c = (v_i - v_j) + (R_i w_i + R_j w_j) x n,   at the step and at the half step.
+struct alignas(64) PairLane {
+  LaneArray dx, dy, dz, radius_sum;
+  LaneArray dvx, dvy, dvz, rwx, rwy, rwz;  // at the step
+  LaneArray dhx, dhy, dhz, rhx, rhy, rhz;  // at the half step
+};
+using PairGeometry = LaneBatch<PairLane>;
+
+// The normal, overlap and contact-point velocities of every pair of `g` into the same places of `c`
+// (which must hold as many contacts, with sqrt_m_eff, inv_diameter and the springs already set).
+inline void pair_kinematics(const PairGeometry& g, ContactBatch& c) {
+  for (std::size_t k = 0; k < g.lane_total(); ++k) {
+    const PairLane& p = g.lane(k);
+    ContactLane& out = c.lane(k);
+    const Vector3<Lanes> d = load(p.dx, p.dy, p.dz);
+    const Lanes distance = sqrt(norm_squared(d));
+    const Vector3<Lanes> n = (1.0 / distance) * d;
+    store(n, out.nx, out.ny, out.nz);
+    store(load(p.radius_sum) - distance, out.overlap);
+    store(load(p.dvx, p.dvy, p.dvz) + cross(load(p.rwx, p.rwy, p.rwz), n), out.vx, out.vy, out.vz);
+    store(load(p.dhx, p.dhy, p.dhz) + cross(load(p.rhx, p.rhy, p.rhz), n), out.hx, out.hy, out.hz);
+  }
+}
+
+// The contact window and the law on every contact of the batch; the padding past size() is computed
+// and ignored.
+template <class Law>
+ContactTally evaluate_contacts(const Law& law, ContactBatch& c, double dt) {
+  const Lanes zero(0.0), lane_index([](std::size_t lane) { return static_cast<double>(lane); });
+  Lanes dissipated = zero, stored = zero, max_fraction = zero, contacts = zero;
+  const std::size_t n = c.size();
+  for (std::size_t g = 0; g < c.lane_total(); ++g) {
+    ContactLane& cl = c.lane(g);
+    const LaneMask real = lane_index + static_cast<double>(g * lane_count) < static_cast<double>(n);
+    ContactKinematics<Lanes> kin{load(cl.nx, cl.ny, cl.nz), load(cl.overlap), load(cl.vx, cl.vy, cl.vz),
+                                 load(cl.hx, cl.hy, cl.hz), load(cl.sqrt_m_eff), zero, zero};
+    const ContactWindow<Lanes> window = contact_window(kin.overlap, dot(kin.contact_velocity, kin.normal), dt);
+    kin.elastic_overlap = window.elastic_overlap;
+    kin.dashpot_weight = window.dashpot_weight;
+    Vector3<Lanes> stretch = load(cl.sx, cl.sy, cl.sz);
+    const ContactForce<Lanes> f = law.evaluate(kin, stretch, dt);
+    store(stretch, cl.sx, cl.sy, cl.sz);
+    store(f.force, cl.fx, cl.fy, cl.fz);
+    store(cross(kin.normal, f.tangential), cl.ax, cl.ay, cl.az);
+    store(window.dashpot_weight, cl.weight);
+    const LaneMask touching = real && kin.overlap > zero;
+    stdx::where(real, dissipated) += f.dissipated_power;
+    stdx::where(touching, stored) += f.stored_energy;
+    stdx::where(touching, max_fraction) = stdx::max(max_fraction, kin.overlap * load(cl.inv_diameter));
+    stdx::where(touching, contacts) += 1.0;
+  }
+  return {stdx::reduce(dissipated), stdx::reduce(stored), stdx::hmax(max_fraction), static_cast<long long>(stdx::reduce(contacts))};
+}
+
+}  // namespace nvs::dem
