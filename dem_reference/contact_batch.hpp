@@ -1,4 +1,4 @@
-// The contacts of one block of particles, laid out for the vector units. The force loop
+// The contacts of one batch of particles, laid out for the vector units. The force loop
 // (simulation.cpp) collects every particle pair and wall close enough to act in the step, writes
 // what the contact law needs per component into contiguous arrays, and evaluates the law
 // (contact_law.hpp, thesis eq. 2.5-2.7) on whole SIMD lanes of contacts (lanes.hpp), with no branch

@@ -11,8 +11,9 @@
 // The force loop runs over fixed blocks of particles: each pair's force is computed once, on the
 // block of its first particle, and gathered by its second in a fixed order, so the trajectory is
 // bit-for-bit the same on any number of threads. Within a block the contacts that can act are
-// collected first and the contact law is evaluated on SIMD lanes of them (contact_batch.hpp). The gas phase (a later issue) adds a force per
-// particle in the same loop and a grid the scene owns; nothing here depends on it.
+// collected first and the contact law is evaluated on SIMD lanes of them (contact_batch.hpp).
+// The gas phase (a later issue) adds a force per particle in the same loop and a grid the scene
+// owns; nothing here depends on it.
 // Outputs: the state, the energy budget (kinetic, potential, stored, dissipated, boundary work),
 // the largest overlap and the contact count.
 #pragma once
