@@ -21,26 +21,23 @@
 namespace nvs::dem {
 
 // A batch of contacts stored lane by lane: `Lane` holds lane_count contacts, each quantity in a
-// SIMD register's worth of contiguous doubles, so the writer has one base address and the vector
-// code loads whole registers.
+// SIMD register's worth of contiguous doubles, so the vector code loads whole registers.
 template <class Lane>
 class LaneBatch {
  public:
-  struct Slot {
-    Lane& lane;
-    std::size_t l;  // the contact's place in its lane
-  };
   std::size_t size() const { return size_; }
   std::size_t lane_total() const { return (size_ + lane_count - 1) / lane_count; }
-  void clear() { size_ = 0; }
-  Slot append() {
-    if (size_ == lanes_.size() * lane_count) lanes_.resize(std::max<std::size_t>(2 * lanes_.size(), 16));
-    const std::size_t k = size_++;
-    return {lanes_[k / lane_count], k % lane_count};
+  // Room for n contacts, written through data() (contact k: lane k / lane_count, place
+  // k % lane_count) and then declared by resize: the force loop knows a batch's largest contact
+  // count beforehand, so it writes with no check per contact.
+  Lane* reserve(std::size_t n) {
+    const std::size_t lanes = (n + lane_count - 1) / lane_count;
+    if (lanes_.size() < lanes) lanes_.resize(lanes);
+    return lanes_.data();
   }
+  void resize(std::size_t n) { size_ = n; }
   Lane& lane(std::size_t g) { return lanes_[g]; }
   const Lane& lane(std::size_t g) const { return lanes_[g]; }
-  Slot at(std::size_t k) { return {lanes_[k / lane_count], k % lane_count}; }
 
  private:
   aligned_vector<Lane> lanes_;

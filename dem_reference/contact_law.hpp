@@ -28,7 +28,7 @@ struct ContactLaw {
   // is not positive opens or closes within the step's kick interval: only the interval-averaged
   // normal force acts on it (contact_window.hpp), and its tangential spring is slack.
   template <class T>
-  ContactForce<T> evaluate(const ContactKinematics<T>& c, Vector3<T>& stretch, double dt) const {
+  [[gnu::always_inline]] ContactForce<T> evaluate(const ContactKinematics<T>& c, Vector3<T>& stretch, double dt) const {
     const T zero(0.0);
     const T v_n = dot(c.contact_velocity, c.normal);
     const Vector3<T> v_t = c.contact_velocity - v_n * c.normal;

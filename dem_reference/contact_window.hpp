@@ -29,7 +29,7 @@ struct ContactWindow {
 };
 
 template <class T>
-ContactWindow<T> contact_window(const T& overlap, const T& normal_speed, double dt) {
+[[gnu::always_inline]] inline ContactWindow<T> contact_window(const T& overlap, const T& normal_speed, double dt) {
   using std::abs;
   const T zero(0.0), one(1.0);
   if (dt == 0.0) return {choose(overlap > zero, overlap, zero), choose(overlap > zero, one, zero)};

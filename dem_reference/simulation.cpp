@@ -4,6 +4,7 @@
 #include "dem_reference/contact_batch.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 namespace nvs::dem {
@@ -17,15 +18,18 @@ struct Simulation::ContactScratch {
   std::vector<Vec3> wall_velocity;                      // of the surface at the contact
   std::vector<std::uint32_t> wall_end, pair_end;        // per particle: one past its last contact
 
-  void clear() {
-    walls.clear();
-    pairs.clear();
-    geometry.clear();
-    wall_surface.clear();
-    pair_index.clear();
-    wall_velocity.clear();
-    wall_end.clear();
-    pair_end.clear();
+  // Room in the index arrays for a batch of `particles` with at most `wall_contacts` and
+  // `pair_contacts` contacts (the lanes are reserved by their batches).
+  void reserve(std::size_t particles, std::size_t wall_contacts, std::size_t pair_contacts) {
+    grow(wall_surface, wall_contacts);
+    grow(wall_velocity, wall_contacts);
+    grow(pair_index, pair_contacts);
+    grow(wall_end, particles);
+    grow(pair_end, particles);
+  }
+  template <class V>
+  static void grow(V& v, std::size_t n) {
+    if (v.size() < n) v.resize(n);
   }
 };
 
@@ -39,6 +43,7 @@ Simulation::Simulation(Particles particles, std::vector<PlaneWall> walls, std::o
   }
   state_.wall_stretch.assign(n * surface_count(), Vec3{});
   wall_active_.assign(n, 0);
+  wall_candidates_.assign(n, 0);
   state_.reference_x = state_.particles.x;
   state_.reference_y = state_.particles.y;
   state_.reference_z = state_.particles.z;
@@ -49,7 +54,6 @@ Simulation::Simulation(Particles particles, std::vector<PlaneWall> walls, std::o
   tallies_.resize((n + particles_per_block - 1) / particles_per_block);
   team_ = std::make_unique<WorkerTeam>(std::max(1u, settings_.threads));
   for (std::size_t k = 0; k < team_->size(); ++k) scratch_.push_back(std::make_unique<ContactScratch>());
-  scatter_ = team_->size() == 1;
   reaction_force_.assign(n, Vec3{});
   reaction_torque_.assign(n, Vec3{});
   if (plate_) plate_secant_ = std::sqrt(1.0 + std::pow(plate_->steepest_slope(), 2));
@@ -69,6 +73,7 @@ void Simulation::restore(EngineState state) {
                      std::to_string(state_.particles.size()) + " and " + std::to_string(state_.wall_stretch.size()));
   }
   state_ = std::move(state);
+  walls_scanned_since_build_ = false;
   sync_contact_flags();
 }
 
@@ -111,6 +116,7 @@ void Simulation::rebuild_neighbours() {
   state_.reference_y = p.y;
   state_.reference_z = p.z;
   ++state_.neighbour_builds;
+  walls_scanned_since_build_ = false;
   sync_contact_flags();
 }
 
@@ -121,7 +127,8 @@ void Simulation::permute_packed(aligned_vector<T>& values, const std::vector<std
   values.swap(out);
 }
 
-void Simulation::pack(std::size_t i, const Vec3& v_step, const Vec3& w_step) {
+// Inlined into the drift: called once per particle and step.
+[[gnu::always_inline]] inline void Simulation::pack(std::size_t i, const Vec3& v_step, const Vec3& w_step) {
   const Particles& p = state_.particles;
   placement_[i] = {p.x[i], p.y[i], p.z[i], p.radius[i]};
   motion_[i] = {v_step, w_step, p.velocity(i), p.angular_velocity(i)};
@@ -151,6 +158,31 @@ void Simulation::split_blocks() {
     if (done >= total * static_cast<double>(segments_.size()) / static_cast<double>(threads)) segments_.push_back(b + 1);
   }
   while (segments_.size() <= threads) segments_.push_back(blocks);
+  mark_shared_blocks();
+}
+
+void Simulation::mark_shared_blocks() {
+  // A particle whose lowest first partner (the first of its column) lies in an earlier thread's run
+  // of blocks receives forces from two threads.
+  const NeighbourList& nl = state_.neighbours;
+  const std::size_t n = state_.particles.size();
+  std::vector<std::size_t> segment_of(tallies_.size());
+  for (std::size_t t = 0; t + 1 < segments_.size(); ++t) {
+    for (std::size_t b = segments_[t]; b < segments_[t + 1]; ++b) segment_of[b] = t;
+  }
+  gathers_reactions_.assign(n, 0);
+  block_shared_.assign(tallies_.size(), 0);
+  if (!settings_.particle_contacts) return;
+  for (std::size_t j = 0; j < n; ++j) {
+    if (nl.column_start[j] == nl.column_start[j + 1]) continue;
+    const std::uint32_t q = nl.column_pair[nl.column_start[j]];
+    const auto row = std::upper_bound(nl.row_start.begin(), nl.row_start.end(), q) - nl.row_start.begin() - 1;
+    const std::size_t first_partner = static_cast<std::size_t>(row);
+    if (segment_of[first_partner / particles_per_block] < segment_of[j / particles_per_block]) {
+      gathers_reactions_[j] = 1;
+      block_shared_[j / particles_per_block] = 1;
+    }
+  }
 }
 
 void Simulation::sync_contact_flags() {
@@ -202,45 +234,74 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
   NeighbourList& nl = state_.neighbours;
   const double t = state_.time;
   const std::size_t s = surface_count();
-  scratch.clear();
-  // A contact can act in this step only if its gap is below half a step's travel (contact_window):
-  // with no particle faster than speed_bound_ (L1 norm), a pair's gap must be below dt speed_bound_.
+  // The arrays through local pointers: the pair flags are bytes, and a store through a byte may
+  // alias anything, so with members the compiler reloaded every array's address after each flag.
+  const Placement* const placement = placement_.data();
+  const Motion* const motion = motion_.data();
+  const std::uint32_t* const row_start = nl.row_start.data();
+  const std::uint32_t* const partner = nl.partner.data();
+  Vec3* const pair_stretch = nl.stretch.data();
+  std::uint8_t* const pair_active = pair_active_.data();
+  const double* const pair_sqrt_m_eff = pair_sqrt_m_eff_.data();
+  const double* const pair_inv_diameter = pair_inv_diameter_.data();
+  Vec3* const wall_stretch = state_.wall_stretch.data();
+  std::uint32_t* const wall_active = wall_active_.data();
+  const std::size_t pairs_listed = settings_.particle_contacts ? row_start[last] - row_start[first] : 0;
+  scratch.reserve(last - first, (last - first) * s, pairs_listed);
+  ContactLane* const wall_lanes = scratch.walls.reserve((last - first) * s);
+  ContactLane* const pair_lanes = scratch.pairs.reserve(pairs_listed);
+  PairLane* const geometry_lanes = scratch.geometry.reserve(pairs_listed);
+  std::size_t walls_found = 0, pairs_found = 0;
+
+  // A contact can act in this step only if its gap is below half a step's approach, 0.5 dt |v_n|
+  // (contact_window), and |v_n| is at most the L1 norm of the relative velocity: a wall's gap must
+  // be below 0.5 dt (|v|_1 + |v_wall|_1), a pair's below 0.5 dt |v_i - v_j|_1, which is tested after
+  // the cheaper bound dt speed_bound_ (no particle is faster than speed_bound_ in the L1 norm).
   const double pair_reach = spring_dt * speed_bound_;
+  constexpr double reach_margin = 1.0 + 1e-12;  // for the rounding of the window's own v_n
+  const std::uint32_t all_walls = walls_.empty() ? 0u : ~0u >> (32 - walls_.size());
   for (std::size_t i = first; i < last; ++i) {
-    const Placement& pi = placement_[i];
-    const Motion& ki = motion_[i];
+    const Placement& pi = placement[i];
+    const Motion& ki = motion[i];
     const Vec3 xi{pi.x, pi.y, pi.z};
     const double ri = pi.r;
-    std::uint32_t& touching = wall_active_[i];
+    const double own_speed = std::abs(ki.v_step.x) + std::abs(ki.v_step.y) + std::abs(ki.v_step.z);
+    std::uint32_t touching = wall_active[i];
     auto untouch = [&](std::size_t w) {
       const std::uint32_t bit = 1u << w;
-      if (touching & bit) state_.wall_stretch[i * s + w] = {};
+      if (touching & bit) wall_stretch[i * s + w] = {};
       touching &= ~bit;
     };
     auto add_surface = [&](std::size_t w, const Vec3& inward, double overlap, const Vec3& surface_velocity) {
-      const auto [c, k] = scratch.walls.append();
+      ContactLane& c = wall_lanes[walls_found / lane_count];
+      const std::size_t k = walls_found % lane_count;
       const Vec3 n = -inward, arm = ri * n;
       const Vec3 vc = ki.v_step + cross(ki.w_step, arm) - surface_velocity;
       const Vec3 vh = ki.v_half + cross(ki.w_half, arm) - surface_velocity;
-      const Vec3& stretch = state_.wall_stretch[i * s + w];
+      const Vec3& stretch = wall_stretch[i * s + w];
       c.nx[k] = n.x; c.ny[k] = n.y; c.nz[k] = n.z; c.overlap[k] = overlap;
       c.vx[k] = vc.x; c.vy[k] = vc.y; c.vz[k] = vc.z;
       c.hx[k] = vh.x; c.hy[k] = vh.y; c.hz[k] = vh.z;
       c.sqrt_m_eff[k] = sqrt_mass_[i];
       c.inv_diameter[k] = 0.5 / ri;
       c.sx[k] = stretch.x; c.sy[k] = stretch.y; c.sz[k] = stretch.z;
-      scratch.wall_surface.push_back(static_cast<std::uint32_t>(w));
-      scratch.wall_velocity.push_back(surface_velocity);
+      scratch.wall_surface[walls_found] = static_cast<std::uint32_t>(w);
+      scratch.wall_velocity[walls_found] = surface_velocity;
+      ++walls_found;
     };
-    for (std::size_t w = 0; w < walls_.size(); ++w) {
+    std::uint32_t near = 0;
+    for (std::uint32_t listed = scan_walls_ ? all_walls : wall_candidates_[i]; listed != 0; listed &= listed - 1) {
+      const auto w = static_cast<std::size_t>(std::countr_zero(listed));
       const SurfaceNow& wall = walls_now_[w];
       const double overlap = ri - dot(xi - wall.point, wall.inward);
-      if (overlap <= -0.5 * spring_dt * (speed_bound_ + wall.speed_bound)) {
+      if (overlap > -wall_scan_gap_) near |= 1u << w;
+      if (overlap <= -0.5 * spring_dt * (own_speed + wall.speed_bound) * reach_margin) {
         untouch(w);
       } else {
         add_surface(w, wall.inward, overlap, wall.velocity);
       }
     }
+    if (scan_walls_) wall_candidates_[i] = near;
     if (plate_) {
       // A bead this high cannot touch in this step: its gap along the local normal,
       // (z - z_s) cos(theta), exceeds R plus half a step's travel wherever it is. The test only saves
@@ -255,36 +316,57 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
         add_surface(walls_.size(), inward, ri - (xi.z - sp.height) * cos_theta, {0.0, 0.0, sp.vertical_velocity});
       }
     }
-    scratch.wall_end.push_back(static_cast<std::uint32_t>(scratch.walls.size()));
+    wall_active[i] = touching;
+    scratch.wall_end[i - first] = static_cast<std::uint32_t>(walls_found);
 
-    if (settings_.particle_contacts) {
-      for (std::uint32_t q = nl.row_start[i]; q < nl.row_start[i + 1]; ++q) {
-        const std::uint32_t j = nl.partner[q];
-        const Placement& pj = placement_[j];
+    if (pairs_listed > 0) {
+      for (std::uint32_t q = row_start[i]; q < row_start[i + 1]; ++q) {
+        const std::uint32_t j = partner[q];
+        const Placement& pj = placement[j];
         const double dx = pj.x - xi.x, dy = pj.y - xi.y, dz = pj.z - xi.z;
         const double rsum = ri + pj.r;
         const double dist2 = dx * dx + dy * dy + dz * dz, reach = rsum + pair_reach;
+        auto out_of_reach = [&] {
+          if (pair_active[q]) {
+            pair_stretch[q] = {};
+            pair_active[q] = 0;
+          }
+        };
         if (dist2 >= reach * reach) {
-          if (pair_active_[q]) nl.stretch[q] = {};
-          pair_active_[q] = 0;
+          out_of_reach();
           continue;
         }
-        const Motion& kj = motion_[j];
-        const auto [g, k] = scratch.geometry.append();
-        const auto [c, kc] = scratch.pairs.append();
+        // The pair's own reach, from its relative velocity: |v_n| <= |v_i - v_j|_1. A bed in flight
+        // has most pairs a fraction of a micrometre apart but hardly approaching (measured in the
+        // Faraday box: 0.86 pairs per particle within the first reach, 0.02 touching).
+        const Motion& kj = motion[j];
+        const Vec3 dv = ki.v_step - kj.v_step;
+        const double own_reach = rsum + 0.5 * spring_dt * (std::abs(dv.x) + std::abs(dv.y) + std::abs(dv.z));
+        if (dist2 >= own_reach * own_reach * reach_margin) {
+          out_of_reach();
+          continue;
+        }
+        PairLane& g = geometry_lanes[pairs_found / lane_count];
+        ContactLane& c = pair_lanes[pairs_found / lane_count];
+        const std::size_t k = pairs_found % lane_count;
         g.dx[k] = dx; g.dy[k] = dy; g.dz[k] = dz; g.radius_sum[k] = rsum;
-        const Vec3 dv = ki.v_step - kj.v_step, rw = ri * ki.w_step + pj.r * kj.w_step;
+        const Vec3 rw = ri * ki.w_step + pj.r * kj.w_step;
         const Vec3 dh = ki.v_half - kj.v_half, rh = ri * ki.w_half + pj.r * kj.w_half;
         g.dvx[k] = dv.x; g.dvy[k] = dv.y; g.dvz[k] = dv.z; g.rwx[k] = rw.x; g.rwy[k] = rw.y; g.rwz[k] = rw.z;
         g.dhx[k] = dh.x; g.dhy[k] = dh.y; g.dhz[k] = dh.z; g.rhx[k] = rh.x; g.rhy[k] = rh.y; g.rhz[k] = rh.z;
-        c.sqrt_m_eff[kc] = pair_sqrt_m_eff_[q];
-        c.inv_diameter[kc] = pair_inv_diameter_[q];
-        c.sx[kc] = nl.stretch[q].x; c.sy[kc] = nl.stretch[q].y; c.sz[kc] = nl.stretch[q].z;
-        scratch.pair_index.push_back(q);
+        c.sqrt_m_eff[k] = pair_sqrt_m_eff[q];
+        c.inv_diameter[k] = pair_inv_diameter[q];
+        const Vec3& stretch = pair_stretch[q];
+        c.sx[k] = stretch.x; c.sy[k] = stretch.y; c.sz[k] = stretch.z;
+        scratch.pair_index[pairs_found] = q;
+        ++pairs_found;
       }
     }
-    scratch.pair_end.push_back(static_cast<std::uint32_t>(scratch.pairs.size()));
+    scratch.pair_end[i - first] = static_cast<std::uint32_t>(pairs_found);
   }
+  scratch.walls.resize(walls_found);
+  scratch.pairs.resize(pairs_found);
+  scratch.geometry.resize(pairs_found);
 
   pair_kinematics(scratch.geometry, scratch.pairs);
   const ContactTally on_walls = evaluate_contacts(law_, scratch.walls, spring_dt);
@@ -296,67 +378,65 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
   tally.contacts += on_walls.contacts + on_pairs.contacts;
   const Vec3 g = effective_gravity(t);
   const Vec3 frame_force_per_mass = g - settings_.gravity;
+  double boundary_work = 0.0;
   std::size_t wall_k = 0, pair_k = 0;
   for (std::size_t i = first; i < last; ++i) {
-    const double ri = placement_[i].r, mi = p.mass[i];
+    const double ri = placement[i].r, mi = p.mass[i];
     Vec3 f = mi * g, torque{};
-    tally.boundary_work += spring_dt * dot(mi * frame_force_per_mass, motion_[i].v_step);
+    boundary_work += dot(mi * frame_force_per_mass, motion[i].v_step);
+    std::uint32_t touching = wall_active[i];
     for (const std::size_t end = scratch.wall_end[i - first]; wall_k < end; ++wall_k) {
-      const auto [cw, l] = scratch.walls.at(wall_k);
+      const ContactLane& cw = wall_lanes[wall_k / lane_count];
+      const std::size_t l = wall_k % lane_count;
       const std::size_t w = scratch.wall_surface[wall_k];
       const std::uint32_t bit = 1u << w;
-      state_.wall_stretch[i * s + w] = {cw.sx[l], cw.sy[l], cw.sz[l]};
-      if (cw.overlap[l] > 0.0) {
-        wall_active_[i] |= bit;
-      } else {
-        wall_active_[i] &= ~bit;
-      }
+      wall_stretch[i * s + w] = {cw.sx[l], cw.sy[l], cw.sz[l]};
+      touching = cw.overlap[l] > 0.0 ? touching | bit : touching & ~bit;
       if (cw.weight[l] == 0.0) continue;
       const Vec3 force{cw.fx[l], cw.fy[l], cw.fz[l]};
       f += force;
       torque += ri * Vec3{cw.ax[l], cw.ay[l], cw.az[l]};
-      tally.boundary_work += spring_dt * dot(force, scratch.wall_velocity[wall_k]);
+      boundary_work += dot(force, scratch.wall_velocity[wall_k]);
     }
+    wall_active[i] = touching;
     for (const std::size_t end = scratch.pair_end[i - first]; pair_k < end; ++pair_k) {
-      const auto [cp, l] = scratch.pairs.at(pair_k);
+      const ContactLane& cp = pair_lanes[pair_k / lane_count];
+      const std::size_t l = pair_k % lane_count;
       const std::uint32_t q = scratch.pair_index[pair_k];
-      nl.stretch[q] = {cp.sx[l], cp.sy[l], cp.sz[l]};
+      pair_stretch[q] = {cp.sx[l], cp.sy[l], cp.sz[l]};
       if (cp.weight[l] == 0.0) {
-        pair_active_[q] = 0;
+        pair_active[q] = 0;
         continue;
       }
-      pair_active_[q] = cp.overlap[l] > 0.0 ? 1 : 2;  // 2: force only, no spring
+      pair_active[q] = cp.overlap[l] > 0.0 ? 1 : 2;  // 2: force only, no spring
       const Vec3 force{cp.fx[l], cp.fy[l], cp.fz[l]};
       const Vec3 arm{cp.ax[l], cp.ay[l], cp.az[l]};
       f += force;
       torque += ri * arm;
-      if (scatter_) {
-        const std::uint32_t j = nl.partner[q];
-        reaction_force_[j] -= force;
-        reaction_torque_[j] += placement_[j].r * arm;
-      } else {
+      const std::uint32_t j = partner[q];
+      if (gathers_reactions_[j]) {
         pair_force_[q] = {force, arm};
+      } else {
+        reaction_force_[j] -= force;
+        reaction_torque_[j] += placement[j].r * arm;
       }
     }
     p.fx[i] = f.x; p.fy[i] = f.y; p.fz[i] = f.z;
     p.tx[i] = torque.x; p.ty[i] = torque.y; p.tz[i] = torque.z;
   }
+  tally.boundary_work += spring_dt * boundary_work;
 }
 
-void Simulation::gather_and_kick_block(std::size_t block, bool gather) {
+void Simulation::finish_block(std::size_t block, bool drift_next) {
   Particles& p = state_.particles;
   const NeighbourList& nl = state_.neighbours;
   const double half_dt = 0.5 * settings_.time_step;
   for (std::size_t j = block * particles_per_block; j < block_end(block); ++j) {
-    if (gather) {
+    if (settings_.particle_contacts) {
       // The reactions of the pairs in which j is second, summed in increasing order of the first
-      // particle (the order the single-thread scatter adds them in), then j's own forces.
+      // particle, then j's own forces.
       Vec3 f, t;
-      if (scatter_) {
-        f = reaction_force_[j];
-        t = reaction_torque_[j];
-        reaction_force_[j] = reaction_torque_[j] = Vec3{};
-      } else {
+      if (gathers_reactions_[j]) {
         const double rj = p.radius[j];
         for (std::uint32_t k = nl.column_start[j]; k < nl.column_start[j + 1]; ++k) {
           const std::uint32_t q = nl.column_pair[k];
@@ -365,6 +445,10 @@ void Simulation::gather_and_kick_block(std::size_t block, bool gather) {
           f -= pf.force;
           t += rj * pf.arm;
         }
+      } else {
+        f = reaction_force_[j];
+        t = reaction_torque_[j];
+        reaction_force_[j] = reaction_torque_[j] = Vec3{};
       }
       p.fx[j] = f.x + p.fx[j]; p.fy[j] = f.y + p.fy[j]; p.fz[j] = f.z + p.fz[j];
       p.tx[j] = t.x + p.tx[j]; p.ty[j] = t.y + p.ty[j]; p.tz[j] = t.z + p.tz[j];
@@ -375,6 +459,7 @@ void Simulation::gather_and_kick_block(std::size_t block, bool gather) {
       p.wx[j] += b * p.tx[j]; p.wy[j] += b * p.ty[j]; p.wz[j] += b * p.tz[j];
     }
   }
+  if (drift_next) kick_drift_block(block);
 }
 
 void Simulation::kick_drift_block(std::size_t block) {
@@ -397,7 +482,25 @@ void Simulation::kick_drift_block(std::size_t block) {
   tallies_[block].speed_bound = speed;
 }
 
-void Simulation::compute_forces(double spring_dt) {
+void Simulation::choose_wall_scan(double spring_dt) {
+  // A wall with gap g at the scan has a gap of at least g - skin - (its travel since) now, and acts
+  // only within half a step's travel (forces_on_particles); the lists hold while that stays short.
+  const double skin = settings_.skin;
+  double reach = 0.0;
+  for (const SurfaceNow& w : walls_now_) reach = std::max(reach, 0.5 * spring_dt * (speed_bound_ + w.speed_bound));
+  scan_walls_ = !settings_.particle_contacts || !walls_scanned_since_build_;
+  for (std::size_t w = 0; w < walls_now_.size() && !scan_walls_; ++w) {
+    const double travel = std::abs(dot(walls_now_[w].point - wall_scan_point_[w], walls_now_[w].inward));
+    scan_walls_ = wall_scan_gap_ - (1.0 + 1e-9) * skin - travel <= reach;  // a margin for rounding
+  }
+  if (!scan_walls_) return;
+  wall_scan_gap_ = 2.0 * skin + reach;
+  wall_scan_point_.clear();
+  for (const SurfaceNow& w : walls_now_) wall_scan_point_.push_back(w.point);
+  walls_scanned_since_build_ = true;
+}
+
+void Simulation::compute_forces(double spring_dt, bool drift_next) {
   const double t = state_.time;
   walls_now_.clear();
   for (const PlaneWall& w : walls_) {
@@ -408,8 +511,18 @@ void Simulation::compute_forces(double spring_dt) {
   }
   speed_bound_ = 0.0;
   for (const auto& tally : tallies_) speed_bound_ = std::max(speed_bound_, tally.speed_bound);
-  for_each_block([&](std::size_t b, std::size_t thread) { forces_on_block(b, spring_dt, *scratch_[thread]); });
-  for_each_block([&](std::size_t b) { gather_and_kick_block(b, settings_.particle_contacts); });
+  choose_wall_scan(spring_dt);
+  bool any_shared = false;
+  for_each_block([&](std::size_t b, std::size_t thread) {
+    forces_on_block(b, spring_dt, *scratch_[thread]);
+    if (!block_shared_[b]) finish_block(b, drift_next);
+  });
+  for (const std::uint8_t shared : block_shared_) any_shared = any_shared || shared;
+  if (any_shared) {
+    for_each_block([&](std::size_t b) {
+      if (block_shared_[b]) finish_block(b, drift_next);
+    });
+  }
   double max_overlap = 0.0, stored = 0.0;
   long long contacts = 0;
   for (const auto& tally : tallies_) {
@@ -434,12 +547,15 @@ void Simulation::advance(long long steps) {
         tallies_[b].speed_bound = std::max(tallies_[b].speed_bound, std::abs(p.vx[i]) + std::abs(p.vy[i]) + std::abs(p.vz[i]));
       }
     }
-    compute_forces(0.0);
+    compute_forces(0.0, false);
     state_.forces_ready = true;
   }
+  if (steps <= 0) return;
+  // Each step's force pass drifts into the next step, except the last: the state between calls
+  // is at a whole step.
+  for_each_block([&](std::size_t b) { kick_drift_block(b); });
   const double half_skin2 = 0.25 * settings_.skin * settings_.skin;
   for (long long k = 0; k < steps; ++k) {
-    for_each_block([&](std::size_t b) { kick_drift_block(b); });
     ++state_.steps;
     state_.time = static_cast<double>(state_.steps) * settings_.time_step;
     if (settings_.particle_contacts) {
@@ -447,7 +563,7 @@ void Simulation::advance(long long steps) {
       for (const auto& t : tallies_) max_d2 = std::max(max_d2, t.max_displacement2);
       if (max_d2 > half_skin2) rebuild_neighbours();
     }
-    compute_forces(settings_.time_step);
+    compute_forces(settings_.time_step, k + 1 < steps);
   }
 }
 

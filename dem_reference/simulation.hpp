@@ -9,9 +9,11 @@
 // skin; a scene without particle-particle contacts builds none. In the frame of a rigid vibrating
 // box gravity is replaced by g - a_box(t) and the walls stand still (exact for a rigid box).
 // The force loop runs over fixed blocks of particles: each pair's force is computed once, on the
-// block of its first particle, and gathered by its second in a fixed order, so the trajectory is
+// block of its first particle, and added to its second in a fixed order, so the trajectory is
 // bit-for-bit the same on any number of threads. Within a block the contacts that can act are
-// collected first and the contact law is evaluated on SIMD lanes of them (contact_batch.hpp).
+// collected first and the contact law is evaluated on SIMD lanes of them (contact_batch.hpp). A
+// block whose forces are complete is kicked and drifted into the next step in the same pass, so
+// one sweep over the particles makes a step.
 // The gas phase (a later issue) adds a force per particle in the same loop and a grid the scene
 // owns; nothing here depends on it.
 // Outputs: the state, the energy budget (kinetic, potential, stored, dissipated, boundary work),
@@ -96,12 +98,15 @@ class Simulation {
     double speed_bound = 0.0;  // largest |vx| + |vy| + |vz| of the block's predicted velocities
     long long contacts = 0;
   };
-  void compute_forces(double spring_dt);
+  // The forces of the step and the kick that completes it; with `drift_next` also the first kick
+  // and the drift of the next step (see finish_block).
+  void compute_forces(double spring_dt, bool drift_next);
   struct ContactScratch;
   void forces_on_block(std::size_t block, double spring_dt, ContactScratch& scratch);
   void forces_on_particles(std::size_t first, std::size_t last, double spring_dt, ContactScratch& scratch, BlockTally& tally);
-  void gather_and_kick_block(std::size_t block, bool gather);
+  void finish_block(std::size_t block, bool drift_next);
   void kick_drift_block(std::size_t block);
+  void mark_shared_blocks();
   void rebuild_neighbours();
   Vec3 effective_gravity(double t) const;
   std::size_t block_end(std::size_t block) const;
@@ -112,6 +117,7 @@ class Simulation {
     double speed_bound = 0.0;  // |v|_1
   };
   void sync_contact_flags();
+  void choose_wall_scan(double spring_dt);
   void split_blocks();
   // task(block) or task(block, thread); `thread` numbers the contiguous run of blocks, which one
   // thread works through at a time (its scratch space).
@@ -140,6 +146,16 @@ class Simulation {
   std::vector<double> pair_inv_diameter_;  // 1 / (2 min(R_i, R_j)) of each listed pair
   std::vector<double> sqrt_mass_;          // of each particle (its sqrt(m_eff) against a wall)
   aligned_vector<std::uint32_t> wall_active_;
+  // The walls each particle can reach before the next scan (bit w: walls_[w]): a wall whose gap
+  // exceeded wall_scan_gap_ at the scan cannot close it while the particle has moved at most a
+  // skin (it moves at most half a skin from the positions of the list build, on either side of the
+  // scan) and the wall at most what is tracked since, so the force loop tests only these walls. A
+  // scan tests every wall: after a list build (which reorders the particles), when a wall has moved
+  // too far, and every step in a scene without a neighbour list (no displacement is bounded there).
+  aligned_vector<std::uint32_t> wall_candidates_;
+  bool scan_walls_ = true, walls_scanned_since_build_ = false;
+  double wall_scan_gap_ = 0.0;
+  std::vector<Vec3> wall_scan_point_;  // each wall's point at the last scan
   std::optional<FlexiblePlate> plate_;
   SpringDashpotLaw law_;
   EngineSettings settings_;
@@ -165,10 +181,16 @@ class Simulation {
     Vec3 force, arm;
   };
   std::vector<PairForce> pair_force_;
-  // On one thread the pair loop adds each reaction to the second particle at once, while its data
-  // is in cache, in the order the gather would (so the result is the same bit for bit).
-  bool scatter_ = false;
+  // A block is finished (its reactions summed, kicked, and drifted into the next step) as soon as
+  // its own forces are done, in the same pass: every pair acting on its particles belongs to an
+  // earlier block or to itself, and no later block reads it. That holds within a thread's run of
+  // blocks; a block with a partner of an earlier thread's particle is `shared` and waits for all
+  // threads. The pair loop adds each reaction to the second particle at once, in increasing order
+  // of the first; the particles of shared blocks instead gather pair_force_ in the same order
+  // after the wait, so the sums are the same bit for bit on any number of threads.
   aligned_vector<Vec3> reaction_force_, reaction_torque_;
+  std::vector<std::uint8_t> gathers_reactions_;  // per particle: a first partner in an earlier thread's run
+  std::vector<std::uint8_t> block_shared_;       // per block: holds such a particle
   std::unique_ptr<WorkerTeam> team_;
   std::vector<std::unique_ptr<ContactScratch>> scratch_;  // one per thread
 };

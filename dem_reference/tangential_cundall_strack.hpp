@@ -29,8 +29,10 @@ struct CundallStrackTangential {
   };
 
   // v_t: tangential contact velocity at the step (for the dashpot); stretching: at the half step.
+  // Always inlined (as are contact_window and ContactLaw::evaluate): a call on lanes passes every
+  // vector through memory, which cost 10 % of the force loop (measured).
   template <class T>
-  Result<T> force(Vector3<T>& stretch, const Vector3<T>& normal, const Vector3<T>& v_t, const Vector3<T>& stretching,
+  [[gnu::always_inline]] Result<T> force(Vector3<T>& stretch, const Vector3<T>& normal, const Vector3<T>& v_t, const Vector3<T>& stretching,
                   const T& eta_t, const T& normal_force, double dt) const {
     using std::abs;
     using std::sqrt;

@@ -64,6 +64,9 @@ TEST_CASE("dem run: JSON contract, outputs, restart bit for bit, same result on 
   REQUIRE(box.nvs("dem run " + quoted(scene) + " --out " + quoted(box.dir / "two") + " --threads 2").status == 0);
   CHECK(read_text(box.dir / "two" / "checkpoint.bin") == read_text(box.dir / "full" / "checkpoint.bin"));
   CHECK(read_text(box.dir / "two" / "energies.csv") == read_text(box.dir / "full" / "energies.csv"));
+  // Three threads on five blocks: blocks receiving forces from two earlier threads' runs.
+  REQUIRE(box.nvs("dem run " + quoted(scene) + " --out " + quoted(box.dir / "three") + " --threads 3").status == 0);
+  CHECK(read_text(box.dir / "three" / "checkpoint.bin") == read_text(box.dir / "full" / "checkpoint.bin"));
 }
 
 TEST_CASE("dem export-lammps: a deck with the scene's contact law, walls and particles", "[dem][cli]") {
