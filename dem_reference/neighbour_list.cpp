@@ -17,6 +17,12 @@ struct CellGrid {
   Vec3 origin;
   double width = 1.0;
   std::array<long long, 3> count{1, 1, 1};
+  // Cells are numbered with the axis of fewest cells fastest and the one of most slowest. A cell's
+  // neighbours then lie at most the two smaller counts' product away in the order (the dense
+  // Faraday box, 180 x 4 x 18 cells: 72 cells, against 720 with x fastest), and so does the boundary
+  // between two threads' runs of particles: fewer particles there receive forces from both threads
+  // (simulation.hpp).
+  std::array<int, 3> axis{0, 1, 2};  // fastest first
 
   CellGrid(const Particles& p, double min_width) {
     Vec3 lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
@@ -36,6 +42,7 @@ struct CellGrid {
       if (static_cast<double>(count[0]) * static_cast<double>(count[1]) * static_cast<double>(count[2]) <= cap) break;
       width *= 1.5;
     }
+    std::stable_sort(axis.begin(), axis.end(), [&](int a, int b) { return count[a] < count[b]; });
   }
   std::array<long long, 3> coordinates(double x, double y, double z) const {
     auto c = [&](double v, double o, long long n) {
@@ -43,7 +50,9 @@ struct CellGrid {
     };
     return {c(x, origin.x, count[0]), c(y, origin.y, count[1]), c(z, origin.z, count[2])};
   }
-  long long index(const std::array<long long, 3>& c) const { return (c[2] * count[1] + c[1]) * count[0] + c[0]; }
+  long long index(const std::array<long long, 3>& c) const {
+    return (c[axis[2]] * count[axis[1]] + c[axis[1]]) * count[axis[0]] + c[axis[0]];
+  }
   long long cells() const { return count[0] * count[1] * count[2]; }
 };
 

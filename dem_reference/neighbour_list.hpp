@@ -3,7 +3,8 @@
 // rebuilds (thesis eq. 2.6 needs the contact's history).
 //   - Pairs are (i, j) with i < j whose surfaces are closer than `skin`; rows by i, each row ascending
 //     in j. The transposed index lists, for each particle, the pairs in which it is the j.
-//   - `spatial_order` sorts particles by cell (x fastest), so that neighbours are near in memory.
+//   - `spatial_order` sorts particles by cell (the axis of fewest cells fastest), so that neighbours
+//     are near in memory.
 //   - The list stays valid while no particle has moved more than skin / 2 since the build.
 // Everything is deterministic: the same positions give the same list whatever the thread count.
 #pragma once

@@ -134,31 +134,58 @@ void Simulation::permute_packed(aligned_vector<T>& values, const std::vector<std
   motion_[i] = {v_step, w_step, p.velocity(i), p.angular_velocity(i)};
 }
 
+double Simulation::block_work(std::size_t block) const {
+  // A block's work is counted as its particles, a quarter of its listed pairs (a distance test
+  // each) and four times the contacts it had at the last step (the contact law).
+  constexpr double pair_weight = 0.25, contact_weight = 4.0;
+  const NeighbourList& nl = state_.neighbours;
+  const std::size_t first = block * particles_per_block, last = block_end(block);
+  const double pairs = nl.row_start.size() > last ? nl.row_start[last] - nl.row_start[first] : 0.0;
+  return static_cast<double>(last - first) + pair_weight * pairs + contact_weight * static_cast<double>(tallies_[block].contacts);
+}
+
 void Simulation::split_blocks() {
   // Contiguous runs of blocks of about equal work, one per thread: a thread then mostly reads
   // neighbours it wrote itself, instead of taking them from the other core's cache (interleaved
-  // blocks ran two threads at the speed of one, measured). A block's work is counted as its
-  // particles, a quarter of its listed pairs (a distance test each) and four times the contacts it
-  // had at the last step (the contact law); the weights only move work between threads, never
-  // change a result.
-  constexpr double pair_weight = 0.25, contact_weight = 4.0;
-  const NeighbourList& nl = state_.neighbours;
+  // blocks ran two threads at the speed of one, measured). A block's cost is its modelled work
+  // times the measured pace of the run it was in. The cut only moves work between threads, never
+  // changes a result.
   const std::size_t blocks = tallies_.size(), threads = team_->size();
-  auto work = [&](std::size_t b) {
-    const std::size_t first = b * particles_per_block, last = block_end(b);
-    const double pairs = nl.row_start.size() > last ? nl.row_start[last] - nl.row_start[first] : 0.0;
-    return static_cast<double>(last - first) + pair_weight * pairs + contact_weight * static_cast<double>(tallies_[b].contacts);
-  };
+  std::vector<double> cost(blocks, 0.0);
+  for (std::size_t t = 0; t + 1 < segments_.size() && segment_pace_.size() == threads; ++t) {
+    for (std::size_t b = segments_[t]; b < std::min(segments_[t + 1], blocks); ++b) cost[b] = segment_pace_[t];
+  }
   double total = 0.0;
-  for (std::size_t b = 0; b < blocks; ++b) total += work(b);
+  for (std::size_t b = 0; b < blocks; ++b) {
+    cost[b] = block_work(b) * (cost[b] > 0.0 ? cost[b] : 1.0);
+    total += cost[b];
+  }
   segments_.assign(1, 0);
   double done = 0.0;
   for (std::size_t b = 0; b < blocks && segments_.size() < threads; ++b) {
-    done += work(b);
+    done += cost[b];
     if (done >= total * static_cast<double>(segments_.size()) / static_cast<double>(threads)) segments_.push_back(b + 1);
   }
   while (segments_.size() <= threads) segments_.push_back(blocks);
+  segment_seconds_.assign(threads, 0.0);
+  steps_since_split_ = 0;
   mark_shared_blocks();
+}
+
+void Simulation::rebalance() {
+  // Each run's pace relative to the mean, from the time its thread spent in the force pass.
+  const std::size_t threads = team_->size();
+  std::vector<double> pace(threads, 1.0);
+  double mean = 0.0;
+  for (std::size_t t = 0; t < threads; ++t) {
+    double work = 0.0;
+    for (std::size_t b = segments_[t]; b < segments_[t + 1]; ++b) work += block_work(b);
+    if (work > 0.0 && segment_seconds_[t] > 0.0) pace[t] = segment_seconds_[t] / work;
+    mean += pace[t] / static_cast<double>(threads);
+  }
+  segment_pace_.resize(threads);
+  for (std::size_t t = 0; t < threads; ++t) segment_pace_[t] = pace[t] / mean;
+  split_blocks();
 }
 
 void Simulation::mark_shared_blocks() {
@@ -513,10 +540,12 @@ void Simulation::compute_forces(double spring_dt, bool drift_next) {
   for (const auto& tally : tallies_) speed_bound_ = std::max(speed_bound_, tally.speed_bound);
   choose_wall_scan(spring_dt);
   bool any_shared = false;
-  for_each_block([&](std::size_t b, std::size_t thread) {
-    forces_on_block(b, spring_dt, *scratch_[thread]);
-    if (!block_shared_[b]) finish_block(b, drift_next);
-  });
+  for_each_block(
+      [&](std::size_t b, std::size_t thread) {
+        forces_on_block(b, spring_dt, *scratch_[thread]);
+        if (!block_shared_[b]) finish_block(b, drift_next);
+      },
+      true);
   for (const std::uint8_t shared : block_shared_) any_shared = any_shared || shared;
   if (any_shared) {
     for_each_block([&](std::size_t b) {
@@ -564,6 +593,7 @@ void Simulation::advance(long long steps) {
       if (max_d2 > half_skin2) rebuild_neighbours();
     }
     compute_forces(settings_.time_step, k + 1 < steps);
+    if (team_->size() > 1 && ++steps_since_split_ >= rebalance_steps) rebalance();
   }
 }
 

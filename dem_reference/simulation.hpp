@@ -28,6 +28,7 @@
 #include "dem_reference/particles.hpp"
 #include "dem_reference/plane_wall.hpp"
 
+#include <chrono>
 #include <memory>
 #include <optional>
 #include <type_traits>
@@ -120,10 +121,12 @@ class Simulation {
   void choose_wall_scan(double spring_dt);
   void split_blocks();
   // task(block) or task(block, thread); `thread` numbers the contiguous run of blocks, which one
-  // thread works through at a time (its scratch space).
+  // thread works through at a time (its scratch space). With `timed`, each run's time is added to
+  // segment_seconds_.
   template <class Task>
-  void for_each_block(const Task& task) {
+  void for_each_block(const Task& task, bool timed = false) {
     team_->for_each_block(segments_.size() - 1, [&](std::size_t t) {
+      const auto start = std::chrono::steady_clock::now();
       for (std::size_t b = segments_[t]; b < segments_[t + 1]; ++b) {
         if constexpr (std::is_invocable_v<Task, std::size_t, std::size_t>) {
           task(b, t);
@@ -131,9 +134,17 @@ class Simulation {
           task(b);
         }
       }
+      if (timed) segment_seconds_[t] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     });
   }
   std::vector<std::size_t> segments_;  // thread t runs blocks [segments_[t], segments_[t + 1])
+  // The runs are cut by a model of each block's work (split_blocks) times each run's measured pace
+  // (seconds per unit of modelled work), renewed every rebalance_steps steps on several threads.
+  double block_work(std::size_t block) const;
+  void rebalance();
+  std::vector<double> segment_seconds_, segment_pace_;
+  long long steps_since_split_ = 0;
+  static constexpr long long rebalance_steps = 500;
 
   std::vector<PlaneWall> walls_;
   std::vector<SurfaceNow> walls_now_;
