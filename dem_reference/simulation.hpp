@@ -197,8 +197,8 @@ class Simulation {
   // earlier block or to itself, and no later block reads it. That holds within a thread's run of
   // blocks; a block with a partner of an earlier thread's particle is `shared` and waits for all
   // threads. The pair loop adds each reaction to the second particle at once, in increasing order
-  // of the first; the particles of shared blocks instead gather pair_force_ in the same order
-  // after the wait, so the sums are the same bit for bit on any number of threads.
+  // of the first; a particle whose first partner is another thread's instead gathers pair_force_
+  // in the same order after the wait, so the sums are the same bit for bit on any number of threads.
   aligned_vector<Vec3> reaction_force_, reaction_torque_;
   std::vector<std::uint8_t> gathers_reactions_;  // per particle: a first partner in an earlier thread's run
   std::vector<std::uint8_t> block_shared_;       // per block: holds such a particle
