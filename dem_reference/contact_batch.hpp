@@ -3,9 +3,9 @@
 // what the contact law needs per component into contiguous arrays, and evaluates the law
 // (contact_law.hpp, thesis eq. 2.5-2.7) on whole SIMD lanes of contacts (lanes.hpp), with no branch
 // per contact: the law's cases (closing, opening, sticking, sliding) are per-lane selections.
-//   PairGeometry  -> pair_kinematics  -> ContactBatch   for particle pairs: the centre distance,
-//                                                        normal and contact-point velocities;
-//   ContactBatch  -> evaluate_contacts                  window, law and tallies, for pairs and walls.
+// The collecting pass writes each contact's normal, overlap and contact-point velocities itself
+// (for a pair it has the distance from its reach test); evaluate_contacts applies the window, the
+// law and the tallies.
 // The results (force on the particle, n x F_t, the updated spring, the dashpot weight) are read
 // back per contact in the order they were written, so each particle's force is summed in a fixed
 // order and the trajectory does not depend on the number of threads.
@@ -65,32 +65,6 @@ struct alignas(64) ContactLane {
   LaneArray fx, fy, fz, ax, ay, az, weight;
 };
 using ContactBatch = LaneBatch<ContactLane>;
-
-// Particle pairs as the force loop finds them: d = x_j - x_i, R_i + R_j, and the translational and
-// rotational velocities that make up the contact-point velocity,
-//   v_c = (v_i - v_j) + (R_i w_i + R_j w_j) x n,   at the step and at the half step.
-struct alignas(64) PairLane {
-  LaneArray dx, dy, dz, radius_sum;
-  LaneArray dvx, dvy, dvz, rwx, rwy, rwz;  // at the step
-  LaneArray dhx, dhy, dhz, rhx, rhy, rhz;  // at the half step
-};
-using PairGeometry = LaneBatch<PairLane>;
-
-// The normal, overlap and contact-point velocities of every pair of `g` into the same places of `c`
-// (which must hold as many contacts, with sqrt_m_eff, inv_diameter and the springs already set).
-inline void pair_kinematics(const PairGeometry& g, ContactBatch& c) {
-  for (std::size_t k = 0; k < g.lane_total(); ++k) {
-    const PairLane& p = g.lane(k);
-    ContactLane& out = c.lane(k);
-    const Vector3<Lanes> d = load(p.dx, p.dy, p.dz);
-    const Lanes distance = sqrt(norm_squared(d));
-    const Vector3<Lanes> n = (1.0 / distance) * d;
-    store(n, out.nx, out.ny, out.nz);
-    store(load(p.radius_sum) - distance, out.overlap);
-    store(load(p.dvx, p.dvy, p.dvz) + cross(load(p.rwx, p.rwy, p.rwz), n), out.vx, out.vy, out.vz);
-    store(load(p.dhx, p.dhy, p.dhz) + cross(load(p.rhx, p.rhy, p.rhz), n), out.hx, out.hy, out.hz);
-  }
-}
 
 // The contact window and the law on every contact of the batch; the padding past size() is computed
 // and ignored.

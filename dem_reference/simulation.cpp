@@ -13,7 +13,6 @@ namespace nvs::dem {
 // the listed pairs within reach of each particle, in the order found.
 struct Simulation::ContactScratch {
   ContactBatch walls, pairs;
-  PairGeometry geometry;
   std::vector<std::uint32_t> wall_surface, pair_index;  // which surface; which listed pair
   std::vector<Vec3> wall_velocity;                      // of the surface at the contact
   std::vector<std::uint32_t> wall_end, pair_end;        // per particle: one past its last contact
@@ -277,7 +276,6 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
   scratch.reserve(last - first, (last - first) * s, pairs_listed);
   ContactLane* const wall_lanes = scratch.walls.reserve((last - first) * s);
   ContactLane* const pair_lanes = scratch.pairs.reserve(pairs_listed);
-  PairLane* const geometry_lanes = scratch.geometry.reserve(pairs_listed);
   std::size_t walls_found = 0, pairs_found = 0;
 
   // A contact can act in this step only if its gap is below half a step's approach, 0.5 dt |v_n|
@@ -373,14 +371,16 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
           out_of_reach();
           continue;
         }
-        PairLane& g = geometry_lanes[pairs_found / lane_count];
         ContactLane& c = pair_lanes[pairs_found / lane_count];
         const std::size_t k = pairs_found % lane_count;
-        g.dx[k] = dx; g.dy[k] = dy; g.dz[k] = dz; g.radius_sum[k] = rsum;
+        const double distance = std::sqrt(dist2);
+        const Vec3 n = (1.0 / distance) * Vec3{dx, dy, dz};
         const Vec3 rw = ri * ki.w_step + pj.r * kj.w_step;
         const Vec3 dh = ki.v_half - kj.v_half, rh = ri * ki.w_half + pj.r * kj.w_half;
-        g.dvx[k] = dv.x; g.dvy[k] = dv.y; g.dvz[k] = dv.z; g.rwx[k] = rw.x; g.rwy[k] = rw.y; g.rwz[k] = rw.z;
-        g.dhx[k] = dh.x; g.dhy[k] = dh.y; g.dhz[k] = dh.z; g.rhx[k] = rh.x; g.rhy[k] = rh.y; g.rhz[k] = rh.z;
+        const Vec3 vc = dv + cross(rw, n), vh = dh + cross(rh, n);
+        c.nx[k] = n.x; c.ny[k] = n.y; c.nz[k] = n.z; c.overlap[k] = rsum - distance;
+        c.vx[k] = vc.x; c.vy[k] = vc.y; c.vz[k] = vc.z;
+        c.hx[k] = vh.x; c.hy[k] = vh.y; c.hz[k] = vh.z;
         c.sqrt_m_eff[k] = pair_sqrt_m_eff[q];
         c.inv_diameter[k] = pair_inv_diameter[q];
         const Vec3& stretch = pair_stretch[q];
@@ -393,9 +393,7 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
   }
   scratch.walls.resize(walls_found);
   scratch.pairs.resize(pairs_found);
-  scratch.geometry.resize(pairs_found);
 
-  pair_kinematics(scratch.geometry, scratch.pairs);
   const ContactTally on_walls = evaluate_contacts(law_, scratch.walls, spring_dt);
   const ContactTally on_pairs = evaluate_contacts(law_, scratch.pairs, spring_dt);
 
