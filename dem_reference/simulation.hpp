@@ -139,7 +139,10 @@ class Simulation {
   }
   std::vector<std::size_t> segments_;  // thread t runs blocks [segments_[t], segments_[t + 1])
   // The runs are cut by a model of each block's work (split_blocks) times each run's measured pace
-  // (seconds per unit of modelled work), renewed every rebalance_steps steps on several threads.
+  // (seconds per unit of modelled work), renewed after rebalance_steps steps without a list build
+  // on several threads. Every build cuts the runs again with the pace last measured, and restarts
+  // the count: a pace timed across builds (the flight phase rebuilds every ~90 steps) steered the
+  // cut worse than the model alone (flight, 2 threads: 1.93, 1.92 -> 1.81, 1.78e7, measured).
   double block_work(std::size_t block) const;
   void rebalance();
   std::vector<double> segment_seconds_, segment_pace_;
