@@ -18,8 +18,8 @@ struct CellGrid {
   double width = 1.0;
   std::array<long long, 3> count{1, 1, 1};
   // Cells are numbered with the axis of fewest cells fastest and the one of most slowest. A cell's
-  // neighbours then lie at most the two smaller counts' product away in the order (the dense
-  // Faraday box, 180 x 4 x 18 cells: 72 cells, against 720 with x fastest), and so does the boundary
+  // neighbours then lie at most the two smaller counts' product away in the order (the pressed bed
+  // of the Faraday box, 181 x 3 x 16 cells: 48 cells, against 543 with x fastest), and so does the boundary
   // between two threads' runs of particles: fewer particles there receive forces from both threads
   // (simulation.hpp).
   std::array<int, 3> axis{0, 1, 2};  // fastest first

@@ -126,7 +126,7 @@ class Simulation {
   template <class Task>
   void for_each_block(const Task& task, bool timed = false) {
     team_->for_each_block(segments_.size() - 1, [&](std::size_t t) {
-      const auto start = std::chrono::steady_clock::now();
+      const auto start = timed ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
       for (std::size_t b = segments_[t]; b < segments_[t + 1]; ++b) {
         if constexpr (std::is_invocable_v<Task, std::size_t, std::size_t>) {
           task(b, t);
