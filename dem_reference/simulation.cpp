@@ -50,6 +50,7 @@ Simulation::Simulation(Particles particles, std::vector<PlaneWall> walls, std::o
   state_.neighbours.column_start.assign(n + 1, 0);
   placement_.resize(n);
   motion_.resize(n);
+  relative_speed_.resize(n);
   tallies_.resize((n + particles_per_block - 1) / particles_per_block);
   team_ = std::make_unique<WorkerTeam>(std::max(1u, settings_.threads));
   for (std::size_t k = 0; k < team_->size(); ++k) scratch_.push_back(std::make_unique<ContactScratch>());
@@ -104,6 +105,7 @@ void Simulation::rebuild_neighbours() {
   p.permute(order);
   permute_packed(placement_, order);
   permute_packed(motion_, order);
+  permute_packed(relative_speed_, order);
   const std::size_t s = surface_count();
   aligned_vector<Vec3> wall_stretch(state_.wall_stretch.size());
   for (std::size_t k = 0; k < order.size(); ++k) {
@@ -131,6 +133,8 @@ void Simulation::permute_packed(aligned_vector<T>& values, const std::vector<std
   const Particles& p = state_.particles;
   placement_[i] = {p.x[i], p.y[i], p.z[i], p.radius[i]};
   motion_[i] = {v_step, w_step, p.velocity(i), p.angular_velocity(i)};
+  const Vec3 u = v_step - reference_velocity_;
+  relative_speed_[i] = std::abs(u.x) + std::abs(u.y) + std::abs(u.z);
 }
 
 double Simulation::block_work(std::size_t block) const {
@@ -251,6 +255,8 @@ void Simulation::forces_on_block(std::size_t block, double spring_dt, ContactScr
   }
   tally.max_displacement2 = tallies_[block].max_displacement2;
   tally.speed_bound = tallies_[block].speed_bound;
+  tally.relative_speed_bound = tallies_[block].relative_speed_bound;
+  tally.velocity_sum = tallies_[block].velocity_sum;
   tallies_[block] = tally;
 }
 
@@ -281,9 +287,14 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
   // A contact can act in this step only if its gap is below half a step's approach, 0.5 dt |v_n|
   // (contact_window), and |v_n| is at most the L1 norm of the relative velocity: a wall's gap must
   // be below 0.5 dt (|v|_1 + |v_wall|_1), a pair's below 0.5 dt |v_i - v_j|_1, which is tested after
-  // the cheaper bound dt speed_bound_ (no particle is faster than speed_bound_ in the L1 norm).
-  const double pair_reach = spring_dt * speed_bound_;
+  // the cheaper bounds dt min(speed_bound_, relative_speed_bound_) (no particle is faster than
+  // speed_bound_ in the L1 norm, nor than relative_speed_bound_ relative to the reference velocity)
+  // and 0.5 dt (u_i + u_j) (u = relative_speed_). The bounds only spare work: a pair they leave out
+  // would fail the own-reach test too, so they never change a force.
   constexpr double reach_margin = 1.0 + 1e-12;  // for the rounding of the window's own v_n
+  constexpr double bound_margin = 1.0 + 1e-9;   // for the rounding of the bounds against |v_i - v_j|_1
+  const double pair_reach = spring_dt * std::min(speed_bound_, bound_margin * relative_speed_bound_);
+  const double* const relative_speed = relative_speed_.data();
   const std::uint32_t all_walls = walls_.empty() ? 0u : ~0u >> (32 - walls_.size());
   for (std::size_t i = first; i < last; ++i) {
     const Placement& pi = placement[i];
@@ -291,6 +302,7 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
     const Vec3 xi{pi.x, pi.y, pi.z};
     const double ri = pi.r;
     const double own_speed = std::abs(ki.v_step.x) + std::abs(ki.v_step.y) + std::abs(ki.v_step.z);
+    const double own_relative_speed = relative_speed[i];
     std::uint32_t touching = wall_active[i];
     auto untouch = [&](std::size_t w) {
       const std::uint32_t bit = 1u << w;
@@ -358,6 +370,11 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
           }
         };
         if (dist2 >= reach * reach) {
+          out_of_reach();
+          continue;
+        }
+        const double bound_reach = rsum + 0.5 * spring_dt * bound_margin * (own_relative_speed + relative_speed[j]);
+        if (dist2 >= bound_reach * bound_reach * reach_margin) {
           out_of_reach();
           continue;
         }
@@ -456,6 +473,8 @@ void Simulation::finish_block(std::size_t block, bool drift_next) {
   Particles& p = state_.particles;
   const NeighbourList& nl = state_.neighbours;
   const double half_dt = 0.5 * settings_.time_step;
+  const bool kick = half_dt > 0.0 && state_.forces_ready;
+  DriftTally drifted;
   for (std::size_t j = block * particles_per_block; j < block_end(block); ++j) {
     if (settings_.particle_contacts) {
       // The reactions of the pairs in which j is second, summed in increasing order of the first
@@ -478,33 +497,46 @@ void Simulation::finish_block(std::size_t block, bool drift_next) {
       p.fx[j] = f.x + p.fx[j]; p.fy[j] = f.y + p.fy[j]; p.fz[j] = f.z + p.fz[j];
       p.tx[j] = t.x + p.tx[j]; p.ty[j] = t.y + p.ty[j]; p.tz[j] = t.z + p.tz[j];
     }
-    if (half_dt > 0.0 && state_.forces_ready) {
+    if (kick) {
       const double a = half_dt * p.inv_mass[j], b = half_dt * p.inv_inertia[j];
       p.vx[j] += a * p.fx[j]; p.vy[j] += a * p.fy[j]; p.vz[j] += a * p.fz[j];
       p.wx[j] += b * p.tx[j]; p.wy[j] += b * p.ty[j]; p.wz[j] += b * p.tz[j];
     }
+    // In the same loop, while the particle is in registers (the same operations as a separate pass).
+    if (drift_next) kick_drift(j, drifted);
   }
-  if (drift_next) kick_drift_block(block);
+  if (drift_next) record_drift(block, drifted);
+}
+
+// Inlined into finish_block and kick_drift_block: once per particle and step.
+[[gnu::always_inline]] inline void Simulation::kick_drift(std::size_t i, DriftTally& drifted) {
+  Particles& p = state_.particles;
+  const double dt = settings_.time_step, half_dt = 0.5 * dt;
+  const double a = half_dt * p.inv_mass[i], b = half_dt * p.inv_inertia[i];
+  p.vx[i] += a * p.fx[i]; p.vy[i] += a * p.fy[i]; p.vz[i] += a * p.fz[i];
+  p.wx[i] += b * p.tx[i]; p.wy[i] += b * p.ty[i]; p.wz[i] += b * p.tz[i];
+  p.x[i] += dt * p.vx[i]; p.y[i] += dt * p.vy[i]; p.z[i] += dt * p.vz[i];
+  const Vec3 v_step{p.vx[i] + a * p.fx[i], p.vy[i] + a * p.fy[i], p.vz[i] + a * p.fz[i]};
+  pack(i, v_step, {p.wx[i] + b * p.tx[i], p.wy[i] + b * p.ty[i], p.wz[i] + b * p.tz[i]});
+  drifted.speed_bound = std::max(drifted.speed_bound, std::abs(v_step.x) + std::abs(v_step.y) + std::abs(v_step.z));
+  drifted.relative_speed_bound = std::max(drifted.relative_speed_bound, relative_speed_[i]);
+  drifted.velocity_sum += v_step;
+  const double dx = p.x[i] - state_.reference_x[i], dy = p.y[i] - state_.reference_y[i],
+               dz = p.z[i] - state_.reference_z[i];
+  drifted.max_displacement2 = std::max(drifted.max_displacement2, dx * dx + dy * dy + dz * dz);
+}
+
+void Simulation::record_drift(std::size_t block, const DriftTally& drifted) {
+  tallies_[block].max_displacement2 = drifted.max_displacement2;
+  tallies_[block].speed_bound = drifted.speed_bound;
+  tallies_[block].relative_speed_bound = drifted.relative_speed_bound;
+  tallies_[block].velocity_sum = drifted.velocity_sum;
 }
 
 void Simulation::kick_drift_block(std::size_t block) {
-  Particles& p = state_.particles;
-  const double dt = settings_.time_step, half_dt = 0.5 * dt;
-  double max_d2 = 0.0, speed = 0.0;
-  for (std::size_t i = block * particles_per_block; i < block_end(block); ++i) {
-    const double a = half_dt * p.inv_mass[i], b = half_dt * p.inv_inertia[i];
-    p.vx[i] += a * p.fx[i]; p.vy[i] += a * p.fy[i]; p.vz[i] += a * p.fz[i];
-    p.wx[i] += b * p.tx[i]; p.wy[i] += b * p.ty[i]; p.wz[i] += b * p.tz[i];
-    p.x[i] += dt * p.vx[i]; p.y[i] += dt * p.vy[i]; p.z[i] += dt * p.vz[i];
-    const Vec3 v_step{p.vx[i] + a * p.fx[i], p.vy[i] + a * p.fy[i], p.vz[i] + a * p.fz[i]};
-    pack(i, v_step, {p.wx[i] + b * p.tx[i], p.wy[i] + b * p.ty[i], p.wz[i] + b * p.tz[i]});
-    speed = std::max(speed, std::abs(v_step.x) + std::abs(v_step.y) + std::abs(v_step.z));
-    const double dx = p.x[i] - state_.reference_x[i], dy = p.y[i] - state_.reference_y[i],
-                 dz = p.z[i] - state_.reference_z[i];
-    max_d2 = std::max(max_d2, dx * dx + dy * dy + dz * dz);
-  }
-  tallies_[block].max_displacement2 = max_d2;
-  tallies_[block].speed_bound = speed;
+  DriftTally drifted;
+  for (std::size_t i = block * particles_per_block; i < block_end(block); ++i) kick_drift(i, drifted);
+  record_drift(block, drifted);
 }
 
 void Simulation::choose_wall_scan(double spring_dt) {
@@ -525,6 +557,14 @@ void Simulation::choose_wall_scan(double spring_dt) {
   walls_scanned_since_build_ = true;
 }
 
+void Simulation::choose_reference_velocity() {
+  // The mean of the velocities the last drift packed (summed in block order: the same on any
+  // number of threads); zero when there are none yet. Any V gives a valid bound.
+  Vec3 sum;
+  for (const auto& tally : tallies_) sum += tally.velocity_sum;
+  reference_velocity_ = state_.particles.size() > 0 ? (1.0 / static_cast<double>(state_.particles.size())) * sum : Vec3{};
+}
+
 void Simulation::compute_forces(double spring_dt, bool drift_next) {
   const double t = state_.time;
   walls_now_.clear();
@@ -534,8 +574,12 @@ void Simulation::compute_forces(double spring_dt, bool drift_next) {
     walls_now_.push_back({fixed ? w.point : w.point + w.motion.displacement(t), w.normal, v,
                           std::abs(v.x) + std::abs(v.y) + std::abs(v.z)});
   }
-  speed_bound_ = 0.0;
-  for (const auto& tally : tallies_) speed_bound_ = std::max(speed_bound_, tally.speed_bound);
+  speed_bound_ = relative_speed_bound_ = 0.0;
+  for (const auto& tally : tallies_) {
+    speed_bound_ = std::max(speed_bound_, tally.speed_bound);
+    relative_speed_bound_ = std::max(relative_speed_bound_, tally.relative_speed_bound);
+  }
+  if (drift_next) choose_reference_velocity();
   choose_wall_scan(spring_dt);
   bool any_shared = false;
   for_each_block(
@@ -568,10 +612,12 @@ void Simulation::compute_forces(double spring_dt, bool drift_next) {
 void Simulation::advance(long long steps) {
   if (!state_.forces_ready) {
     const Particles& p = state_.particles;
+    reference_velocity_ = Vec3{};
     for (std::size_t i = 0; i < p.size(); ++i) pack(i, p.velocity(i), p.angular_velocity(i));
     for (std::size_t b = 0; b < tallies_.size(); ++b) {
       for (std::size_t i = b * particles_per_block; i < block_end(b); ++i) {
         tallies_[b].speed_bound = std::max(tallies_[b].speed_bound, std::abs(p.vx[i]) + std::abs(p.vy[i]) + std::abs(p.vz[i]));
+        tallies_[b].relative_speed_bound = std::max(tallies_[b].relative_speed_bound, relative_speed_[i]);
       }
     }
     compute_forces(0.0, false);
@@ -580,6 +626,7 @@ void Simulation::advance(long long steps) {
   if (steps <= 0) return;
   // Each step's force pass drifts into the next step, except the last: the state between calls
   // is at a whole step.
+  choose_reference_velocity();
   for_each_block([&](std::size_t b) { kick_drift_block(b); });
   const double half_skin2 = 0.25 * settings_.skin * settings_.skin;
   for (long long k = 0; k < steps; ++k) {

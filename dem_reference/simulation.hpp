@@ -97,6 +97,8 @@ class Simulation {
   struct BlockTally {
     double dissipated = 0.0, boundary_work = 0.0, stored = 0.0, max_overlap = 0.0, max_displacement2 = 0.0;
     double speed_bound = 0.0;  // largest |vx| + |vy| + |vz| of the block's predicted velocities
+    double relative_speed_bound = 0.0;  // largest |v - reference_velocity_|_1 of the same
+    Vec3 velocity_sum;                  // of the same
     long long contacts = 0;
   };
   // The forces of the step and the kick that completes it; with `drift_next` also the first kick
@@ -107,6 +109,13 @@ class Simulation {
   void forces_on_particles(std::size_t first, std::size_t last, double spring_dt, ContactScratch& scratch, BlockTally& tally);
   void finish_block(std::size_t block, bool drift_next);
   void kick_drift_block(std::size_t block);
+  // The first kick and the drift of one particle, and what the drift tells of the next step.
+  struct DriftTally {
+    double max_displacement2 = 0.0, speed_bound = 0.0, relative_speed_bound = 0.0;
+    Vec3 velocity_sum;
+  };
+  void kick_drift(std::size_t i, DriftTally& drifted);
+  void record_drift(std::size_t block, const DriftTally& drifted);
   void mark_shared_blocks();
   void rebuild_neighbours();
   Vec3 effective_gravity(double t) const;
@@ -153,6 +162,13 @@ class Simulation {
   std::vector<SurfaceNow> walls_now_;
   double plate_secant_ = 1.0;  // bound on 1 / cos(theta) of the plate's normal
   double speed_bound_ = 0.0;
+  // A pair approaches at most at |v_i - v_j|_1 <= |v_i - V|_1 + |v_j - V|_1 for any common V. With V
+  // the particles' mean velocity at the previous step, the bound stays small when the bed moves as
+  // one (in flight, the Faraday box's whole bed), where |v|_1 alone does not.
+  Vec3 reference_velocity_;                 // V of the drift now under way
+  aligned_vector<double> relative_speed_;   // |v_step - V|_1 of each particle, packed with it
+  double relative_speed_bound_ = 0.0;       // the largest of these at this step
+  void choose_reference_velocity();
   // Whether a pair had a force (1: contact, 2: opening or closing, 0: none) and which surfaces a
   // particle touched in the last step: only these springs need resetting and gathering.
   std::vector<std::uint8_t> pair_active_;
