@@ -128,8 +128,8 @@ void Simulation::permute_packed(aligned_vector<T>& values, const std::vector<std
   values.swap(out);
 }
 
-// Inlined into the drift: called once per particle and step.
-[[gnu::always_inline]] inline void Simulation::pack(std::size_t i, const Vec3& v_step, const Vec3& w_step) {
+// The start of a run (kick_drift packs every later step).
+void Simulation::pack(std::size_t i, const Vec3& v_step, const Vec3& w_step) {
   const Particles& p = state_.particles;
   placement_[i] = {p.x[i], p.y[i], p.z[i], p.radius[i]};
   motion_[i] = {v_step, w_step, p.velocity(i), p.angular_velocity(i)};
@@ -476,54 +476,72 @@ void Simulation::finish_block(std::size_t block, bool drift_next) {
   const bool kick = half_dt > 0.0 && state_.forces_ready;
   DriftTally drifted;
   for (std::size_t j = block * particles_per_block; j < block_end(block); ++j) {
+    Vec3 f{p.fx[j], p.fy[j], p.fz[j]}, t{p.tx[j], p.ty[j], p.tz[j]};
     if (settings_.particle_contacts) {
       // The reactions of the pairs in which j is second, summed in increasing order of the first
       // particle, then j's own forces.
-      Vec3 f, t;
+      Vec3 rf, rt;
       if (gathers_reactions_[j]) {
         const double rj = p.radius[j];
         for (std::uint32_t k = nl.column_start[j]; k < nl.column_start[j + 1]; ++k) {
           const std::uint32_t q = nl.column_pair[k];
           if (!pair_active_[q]) continue;
           const PairForce& pf = pair_force_[q];
-          f -= pf.force;
-          t += rj * pf.arm;
+          rf -= pf.force;
+          rt += rj * pf.arm;
         }
       } else {
-        f = reaction_force_[j];
-        t = reaction_torque_[j];
+        rf = reaction_force_[j];
+        rt = reaction_torque_[j];
         reaction_force_[j] = reaction_torque_[j] = Vec3{};
       }
-      p.fx[j] = f.x + p.fx[j]; p.fy[j] = f.y + p.fy[j]; p.fz[j] = f.z + p.fz[j];
-      p.tx[j] = t.x + p.tx[j]; p.ty[j] = t.y + p.ty[j]; p.tz[j] = t.z + p.tz[j];
+      f = rf + f;
+      t = rt + t;
+      p.fx[j] = f.x; p.fy[j] = f.y; p.fz[j] = f.z;
+      p.tx[j] = t.x; p.ty[j] = t.y; p.tz[j] = t.z;
     }
+    Vec3 v{p.vx[j], p.vy[j], p.vz[j]}, w{p.wx[j], p.wy[j], p.wz[j]};
     if (kick) {
       const double a = half_dt * p.inv_mass[j], b = half_dt * p.inv_inertia[j];
-      p.vx[j] += a * p.fx[j]; p.vy[j] += a * p.fy[j]; p.vz[j] += a * p.fz[j];
-      p.wx[j] += b * p.tx[j]; p.wy[j] += b * p.ty[j]; p.wz[j] += b * p.tz[j];
+      v = mul_add(a, f, v);
+      w = mul_add(b, t, w);
     }
-    // In the same loop, while the particle is in registers (the same operations as a separate pass).
-    if (drift_next) kick_drift(j, drifted);
+    // In the same loop, while the particle is in registers.
+    if (drift_next) {
+      kick_drift(j, f, t, v, w, drifted);
+    } else {
+      p.vx[j] = v.x; p.vy[j] = v.y; p.vz[j] = v.z;
+      p.wx[j] = w.x; p.wy[j] = w.y; p.wz[j] = w.z;
+    }
   }
   if (drift_next) record_drift(block, drifted);
 }
 
-// Inlined into finish_block and kick_drift_block: once per particle and step.
-[[gnu::always_inline]] inline void Simulation::kick_drift(std::size_t i, DriftTally& drifted) {
+// Inlined into finish_block and kick_drift_block: once per particle and step. The particle's
+// values are passed in and stored once: through the arrays themselves the compiler must reload
+// each after every store (they might overlap).
+[[gnu::always_inline]] inline void Simulation::kick_drift(std::size_t i, const Vec3& f, const Vec3& t, Vec3 v, Vec3 w,
+                                                          DriftTally& drifted) {
   Particles& p = state_.particles;
   const double dt = settings_.time_step, half_dt = 0.5 * dt;
   const double a = half_dt * p.inv_mass[i], b = half_dt * p.inv_inertia[i];
-  p.vx[i] += a * p.fx[i]; p.vy[i] += a * p.fy[i]; p.vz[i] += a * p.fz[i];
-  p.wx[i] += b * p.tx[i]; p.wy[i] += b * p.ty[i]; p.wz[i] += b * p.tz[i];
-  p.x[i] += dt * p.vx[i]; p.y[i] += dt * p.vy[i]; p.z[i] += dt * p.vz[i];
-  const Vec3 v_step{p.vx[i] + a * p.fx[i], p.vy[i] + a * p.fy[i], p.vz[i] + a * p.fz[i]};
-  pack(i, v_step, {p.wx[i] + b * p.tx[i], p.wy[i] + b * p.ty[i], p.wz[i] + b * p.tz[i]});
+  v = mul_add(a, f, v);
+  w = mul_add(b, t, w);
+  const Vec3 x = mul_add(dt, v, {p.x[i], p.y[i], p.z[i]});
+  const Vec3 v_step = mul_add(a, f, v), w_step = mul_add(b, t, w);
+  p.x[i] = x.x; p.y[i] = x.y; p.z[i] = x.z;
+  p.vx[i] = v.x; p.vy[i] = v.y; p.vz[i] = v.z;
+  p.wx[i] = w.x; p.wy[i] = w.y; p.wz[i] = w.z;
+  placement_[i] = {x.x, x.y, x.z, p.radius[i]};
+  motion_[i] = {v_step, w_step, v, w};
+  const Vec3 u = v_step - reference_velocity_;
+  const double relative_speed = std::abs(u.x) + std::abs(u.y) + std::abs(u.z);
+  relative_speed_[i] = relative_speed;
   drifted.speed_bound = std::max(drifted.speed_bound, std::abs(v_step.x) + std::abs(v_step.y) + std::abs(v_step.z));
-  drifted.relative_speed_bound = std::max(drifted.relative_speed_bound, relative_speed_[i]);
+  drifted.relative_speed_bound = std::max(drifted.relative_speed_bound, relative_speed);
   drifted.velocity_sum += v_step;
-  const double dx = p.x[i] - state_.reference_x[i], dy = p.y[i] - state_.reference_y[i],
-               dz = p.z[i] - state_.reference_z[i];
-  drifted.max_displacement2 = std::max(drifted.max_displacement2, dx * dx + dy * dy + dz * dz);
+  const double dx = x.x - state_.reference_x[i], dy = x.y - state_.reference_y[i], dz = x.z - state_.reference_z[i];
+  drifted.max_displacement2 = std::max(drifted.max_displacement2, mul_add(dz, dz, mul_add(dy, dy, dx * dx)));
 }
 
 void Simulation::record_drift(std::size_t block, const DriftTally& drifted) {
@@ -534,8 +552,11 @@ void Simulation::record_drift(std::size_t block, const DriftTally& drifted) {
 }
 
 void Simulation::kick_drift_block(std::size_t block) {
+  const Particles& p = state_.particles;
   DriftTally drifted;
-  for (std::size_t i = block * particles_per_block; i < block_end(block); ++i) kick_drift(i, drifted);
+  for (std::size_t i = block * particles_per_block; i < block_end(block); ++i) {
+    kick_drift(i, {p.fx[i], p.fy[i], p.fz[i]}, {p.tx[i], p.ty[i], p.tz[i]}, p.velocity(i), p.angular_velocity(i), drifted);
+  }
   record_drift(block, drifted);
 }
 

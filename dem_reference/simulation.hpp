@@ -114,7 +114,7 @@ class Simulation {
     double max_displacement2 = 0.0, speed_bound = 0.0, relative_speed_bound = 0.0;
     Vec3 velocity_sum;
   };
-  void kick_drift(std::size_t i, DriftTally& drifted);
+  void kick_drift(std::size_t i, const Vec3& f, const Vec3& t, Vec3 v, Vec3 w, DriftTally& drifted);
   void record_drift(std::size_t block, const DriftTally& drifted);
   void mark_shared_blocks();
   void rebuild_neighbours();

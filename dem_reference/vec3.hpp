@@ -41,4 +41,17 @@ template <class T>
 T norm_squared(const Vector3<T>& a) { return dot(a, a); }
 inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
 
+// a * b + c rounded once where the machine has a fused multiply-add, and as written where it has
+// none: the same at every call site, whatever the compiler inlines or vectorises. The integrator
+// uses it so that a restart repeats a run's rounding bit for bit (left to itself, GCC fused some
+// copies of the same kick and vectorised others without fusing).
+inline double mul_add(double a, double b, double c) {
+#ifdef __FMA__
+  return std::fma(a, b, c);
+#else
+  return a * b + c;
+#endif
+}
+inline Vec3 mul_add(double s, const Vec3& v, const Vec3& c) { return {mul_add(s, v.x, c.x), mul_add(s, v.y, c.y), mul_add(s, v.z, c.z)}; }
+
 }  // namespace nvs::dem
