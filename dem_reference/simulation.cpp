@@ -369,25 +369,32 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
             pair_active[q] = 0;
           }
         };
-        if (dist2 >= reach * reach) {
-          out_of_reach();
-          continue;
-        }
-        const double bound_reach = rsum + 0.5 * spring_dt * bound_margin * (own_relative_speed + relative_speed[j]);
-        if (dist2 >= bound_reach * bound_reach * reach_margin) {
-          out_of_reach();
-          continue;
-        }
-        // The pair's own reach, from its relative velocity: |v_n| <= |v_i - v_j|_1. A bed in flight
-        // has most pairs a fraction of a micrometre apart but hardly approaching (measured in the
-        // Faraday box: 0.86 pairs per particle within the first reach, 0.02 touching).
         const Motion& kj = motion[j];
-        const Vec3 dv = ki.v_step - kj.v_step;
-        const double own_reach = rsum + 0.5 * spring_dt * (std::abs(dv.x) + std::abs(dv.y) + std::abs(dv.z));
-        if (dist2 >= own_reach * own_reach * reach_margin) {
-          out_of_reach();
-          continue;
+        // A touching pair acts (every reach below is at least rsum); one that does not touch
+        // acts only if it can close within half a step. In the pressed bed two listed pairs in
+        // three touch, and skip the tests.
+        if (dist2 >= rsum * rsum) {
+          if (dist2 >= reach * reach) {
+            out_of_reach();
+            continue;
+          }
+          const double bound_reach = rsum + 0.5 * spring_dt * bound_margin * (own_relative_speed + relative_speed[j]);
+          if (dist2 >= bound_reach * bound_reach * reach_margin) {
+            out_of_reach();
+            continue;
+          }
+          // The pair's own reach, from its relative velocity: |v_n| <= |v_i - v_j|_1. A bed in
+          // flight has most pairs a fraction of a micrometre apart but hardly approaching
+          // (measured in the Faraday box: 0.86 pairs per particle within the first reach, 0.02
+          // touching).
+          const Vec3 dv = ki.v_step - kj.v_step;
+          const double own_reach = rsum + 0.5 * spring_dt * (std::abs(dv.x) + std::abs(dv.y) + std::abs(dv.z));
+          if (dist2 >= own_reach * own_reach * reach_margin) {
+            out_of_reach();
+            continue;
+          }
         }
+        const Vec3 dv = ki.v_step - kj.v_step;
         ContactLane& c = pair_lanes[pairs_found / lane_count];
         const std::size_t k = pairs_found % lane_count;
         const double distance = std::sqrt(dist2);
