@@ -289,11 +289,12 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
   // be below 0.5 dt (|v|_1 + |v_wall|_1), a pair's below 0.5 dt |v_i - v_j|_1, which is tested after
   // the cheaper bounds dt min(speed_bound_, relative_speed_bound_) (no particle is faster than
   // speed_bound_ in the L1 norm, nor than relative_speed_bound_ relative to the reference velocity)
-  // and 0.5 dt (u_i + u_j) (u = relative_speed_). The bounds only spare work: a pair they leave out
-  // would fail the own-reach test too, so they never change a force.
+  // and 0.5 dt (u_i + u_j) (u = relative_speed_). The bounds only spare work: with the same margins
+  // as the own-reach test and more, a pair they leave out would fail that test too, so they never
+  // change a force (nor does the reference velocity, which a restart starts afresh).
   constexpr double reach_margin = 1.0 + 1e-12;  // for the rounding of the window's own v_n
   constexpr double bound_margin = 1.0 + 1e-9;   // for the rounding of the bounds against |v_i - v_j|_1
-  const double pair_reach = spring_dt * std::min(speed_bound_, bound_margin * relative_speed_bound_);
+  const double pair_reach = spring_dt * bound_margin * std::min(speed_bound_, relative_speed_bound_);
   const double* const relative_speed = relative_speed_.data();
   const std::uint32_t all_walls = walls_.empty() ? 0u : ~0u >> (32 - walls_.size());
   for (std::size_t i = first; i < last; ++i) {
@@ -374,7 +375,7 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
         // acts only if it can close within half a step. In the pressed bed two listed pairs in
         // three touch, and skip the tests.
         if (dist2 >= rsum * rsum) {
-          if (dist2 >= reach * reach) {
+          if (dist2 >= reach * reach * reach_margin) {
             out_of_reach();
             continue;
           }
