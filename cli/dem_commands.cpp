@@ -53,6 +53,7 @@ void run_verb(const RunArgs& a, CLI::App* verb) {
                    {"time_step", r.parameters.time_step}, {"contact_time", r.parameters.contact_time},
                    {"stable_time_step", r.parameters.stable_time_step}, {"k_n", r.parameters.contact.k_n},
                    {"k_t", dem::tangential_stiffness(r.parameters.contact)}, {"skin", r.parameters.skin},
+                   {"adaptive_skin", scene.adaptive_skin}, {"last_skin", r.last_skin},
                    {"energy_start", energy_json(r.energy_start)}, {"energy_end", energy_json(r.energy_end)}};
   write_json_atomically(std::filesystem::path(a.out) / "summary.json", j);
   if (scene.plate) {

@@ -14,7 +14,7 @@ namespace nvs::dem {
 namespace {
 
 constexpr char magic[8] = {'N', 'V', 'S', 'D', 'E', 'M', 'C', 'K'};
-constexpr std::uint32_t format_version = 1;
+constexpr std::uint32_t format_version = 2;
 
 class Writer {
  public:
@@ -91,8 +91,9 @@ void write_checkpoint(const std::filesystem::path& path, const Simulation& sim) 
   w.array(s.reference_x);
   w.array(s.reference_y);
   w.array(s.reference_z);
-  for (const double v : {s.time, s.dissipated, s.boundary_work, s.stored, s.max_overlap_fraction, s.last_max_overlap_fraction}) w.value(v);
-  for (const long long v : {s.steps, s.neighbour_builds, s.contacts}) w.value(v);
+  w.value(static_cast<std::uint64_t>(nl.outer_shell_pairs));
+  for (const double v : {s.time, s.dissipated, s.boundary_work, s.stored, s.max_overlap_fraction, s.last_max_overlap_fraction, s.skin}) w.value(v);
+  for (const long long v : {s.steps, s.neighbour_builds, s.contacts, s.list_built_step}) w.value(v);
   w.value(static_cast<std::uint8_t>(s.forces_ready));
   write_file_atomically(path, w.bytes_);
 }
@@ -124,8 +125,9 @@ void restore_checkpoint(const std::filesystem::path& path, Simulation& sim) {
   s.reference_x = r.array<double, CacheAlignedAllocator<double>>();
   s.reference_y = r.array<double, CacheAlignedAllocator<double>>();
   s.reference_z = r.array<double, CacheAlignedAllocator<double>>();
-  for (double* v : {&s.time, &s.dissipated, &s.boundary_work, &s.stored, &s.max_overlap_fraction, &s.last_max_overlap_fraction}) *v = r.value<double>();
-  for (long long* v : {&s.steps, &s.neighbour_builds, &s.contacts}) *v = r.value<long long>();
+  s.neighbours.outer_shell_pairs = r.value<std::uint64_t>();
+  for (double* v : {&s.time, &s.dissipated, &s.boundary_work, &s.stored, &s.max_overlap_fraction, &s.last_max_overlap_fraction, &s.skin}) *v = r.value<double>();
+  for (long long* v : {&s.steps, &s.neighbour_builds, &s.contacts, &s.list_built_step}) *v = r.value<long long>();
   s.forces_ready = r.value<std::uint8_t>() != 0;
   if (!r.at_end()) r.fail("trailing bytes");
   sim.restore(std::move(s));

@@ -94,6 +94,7 @@ void NeighbourList::build(const Particles& p, double skin, std::vector<PairHisto
   auto carried = history.begin();
 
   row_start.assign(n + 1, 0);
+  outer_shell_pairs = 0;
   partner.clear();
   stretch.clear();
   std::vector<std::uint32_t> row;
@@ -112,9 +113,14 @@ void NeighbourList::build(const Particles& p, double skin, std::vector<PairHisto
           for (std::uint32_t m = cell_start[cell]; m < cell_start[cell + 1]; ++m) {
             const std::uint32_t j = members[m];
             if (j <= i) continue;
-            const double cut = p.radius[i] + p.radius[j] + skin;
+            const double rsum = p.radius[i] + p.radius[j];
+            const double cut = rsum + skin, inner = rsum + 0.5 * skin;
             const double ddx = p.x[j] - p.x[i], ddy = p.y[j] - p.y[i], ddz = p.z[j] - p.z[i];
-            if (ddx * ddx + ddy * ddy + ddz * ddz < cut * cut) row.push_back(j);
+            const double dist2 = ddx * ddx + ddy * ddy + ddz * ddz;
+            if (dist2 < cut * cut) {
+              row.push_back(j);
+              if (dist2 >= inner * inner) ++outer_shell_pairs;
+            }
           }
         }
       }

@@ -30,12 +30,16 @@ class NeighbourList {
   std::vector<std::uint32_t> column_start;  // size N + 1
   std::vector<std::uint32_t> column_pair;   // pairs in which the particle is the j
 
+  // Pairs whose gap at the build lay in the outer half of the skin, (skin / 2, skin]: how many a
+  // wider skin would add per unit of width (Simulation's adaptive skin reads it).
+  std::size_t outer_shell_pairs = 0;
+
   std::size_t pair_count() const { return partner.size(); }
 
   // Permutation (new index k holds old particle order[k]) that sorts particles by grid cell.
   static std::vector<std::uint32_t> spatial_order(const Particles& p, double cell_width);
 
-  // Builds the pairs for the current positions; springs of pairs in `history` (indices in the
+  // Builds the pairs for the current positions (cells of width pair_cutoff(p, skin)); springs of pairs in `history` (indices in the
   // current numbering, i < j) are carried over, all others start at zero.
   void build(const Particles& p, double skin, std::vector<PairHistory> history);
 

@@ -129,6 +129,7 @@ std::unique_ptr<Simulation> build_simulation(const Scene& s, unsigned threads, D
   settings.gravity = s.gravity;
   settings.particle_contacts = s.particle_contacts;
   settings.skin = d.skin;
+  settings.adaptive_skin = s.adaptive_skin;
   settings.threads = threads;
   if (s.box) {
     for (auto& w : box_walls(s.box->lower, s.box->upper, s.box->open_top, s.box->motion)) walls.push_back(w);

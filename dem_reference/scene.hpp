@@ -86,7 +86,8 @@ struct Scene {
   double steps_per_contact = 50.0;
   Vec3 gravity{0.0, 0.0, -gravity_acceleration};
   bool particle_contacts = true;
-  double skin_fraction = 0.1;        // Verlet skin, a fraction of the mean diameter
+  double skin_fraction = 0.1;        // Verlet skin, a fraction of the mean diameter (the largest, when adaptive)
+  bool adaptive_skin = true;         // each list's skin chosen in [skin / 10, skin] (Simulation::next_skin)
   double overlap_limit = 0.05;       // largest admissible overlap / diameter (reported when exceeded)
   MaterialSpec material;
   std::vector<ParticleSpec> particles;

@@ -212,6 +212,7 @@ Scene load_scene(const std::filesystem::path& path) {
   s.gravity = r.vector("gravity", s.gravity);
   s.particle_contacts = r.boolean("particle_contacts", true);
   s.skin_fraction = r.number("skin_fraction", s.skin_fraction, Range::non_negative);
+  s.adaptive_skin = r.boolean("adaptive_skin", s.adaptive_skin);
   s.overlap_limit = r.number("overlap_limit", s.overlap_limit, Range::positive);
 
   if (const toml::table* t = r.table("material")) {

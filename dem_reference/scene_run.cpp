@@ -117,6 +117,7 @@ SceneRunReport run_scene(const Scene& scene, const SceneRunOptions& options) {
   report.max_overlap_fraction = sim->state().max_overlap_fraction;
   report.overlap_limit_exceeded = report.max_overlap_fraction > scene.overlap_limit;
   report.neighbour_builds = sim->state().neighbour_builds;
+  report.last_skin = sim->state().skin;
   report.energy_end = sim->energy();
   report.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;

@@ -36,6 +36,7 @@ struct SceneRunReport {
   double max_overlap_fraction = 0.0;
   bool overlap_limit_exceeded = false;
   long long neighbour_builds = 0;
+  double last_skin = 0.0;          // m, the skin of the last neighbour list (adaptive_skin)
   DerivedParameters parameters;
   EnergyBudget energy_start, energy_end;
 };

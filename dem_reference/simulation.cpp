@@ -46,6 +46,9 @@ Simulation::Simulation(Particles particles, std::vector<PlaneWall> walls, std::o
   state_.reference_x = state_.particles.x;
   state_.reference_y = state_.particles.y;
   state_.reference_z = state_.particles.z;
+  scan_x_ = state_.particles.x;
+  scan_y_ = state_.particles.y;
+  scan_z_ = state_.particles.z;
   state_.neighbours.row_start.assign(n + 1, 0);
   state_.neighbours.column_start.assign(n + 1, 0);
   placement_.resize(n);
@@ -57,6 +60,7 @@ Simulation::Simulation(Particles particles, std::vector<PlaneWall> walls, std::o
   reaction_force_.assign(n, Vec3{});
   reaction_torque_.assign(n, Vec3{});
   if (plate_) plate_secant_ = std::sqrt(1.0 + std::pow(plate_->steepest_slope(), 2));
+  state_.skin = settings_.skin;
   if (settings_.particle_contacts) {
     rebuild_neighbours();
   } else {
@@ -86,9 +90,47 @@ Vec3 Simulation::effective_gravity(double t) const {
   return settings_.gravity - settings_.frame_motion->acceleration(t);
 }
 
+bool Simulation::list_expired() const {
+  // A pair left out of the list had a gap of at least the skin at the build. Since then every
+  // particle has moved by the displacement box's centre D plus at most h (its half diagonal), so the
+  // gap is at least skin - 2h now; the pair can act in this step only within a step's reach
+  // (dt min(max |v|_1, max |v - V|_1), as in forces_on_particles). Any D will do: a bed that moves
+  // as a whole keeps its list.
+  DisplacementBox moved;
+  double speed = 0.0, relative_speed = 0.0;
+  for (const auto& t : tallies_) {
+    moved.add(t.displacements);
+    speed = std::max(speed, t.speed_bound);
+    relative_speed = std::max(relative_speed, t.relative_speed_bound);
+  }
+  const double reach = (1.0 + 1e-9) * settings_.time_step * std::min(speed, relative_speed);
+  return 2.0 * moved.half_diagonal() + reach >= state_.skin;
+}
+
+double Simulation::next_skin() const {
+  // Per particle and step a list of skin s costs c_pair (L_0 + rho s) in pair tests, rho the pairs
+  // per unit of gap beyond contact, and c_build / n(s) in builds, with n(s) = n_last s / s_last
+  // steps between builds (the fastest particle travels s / 2 in n(s)). The least cost is at
+  // s^2 = (c_build / c_pair) s_last / (rho n_last). rho is read from the last list's outer half
+  // shell (the pairs a wider skin would add), c_build / c_pair was measured on the Faraday box
+  // (docs/dem.md); the step from one list to the next is at most a factor of 2 each way.
+  constexpr double rebuild_cost_in_pair_tests = 40.0;
+  constexpr double thinnest_skin_fraction = 0.1;
+  const double last = state_.skin;
+  if (!settings_.adaptive_skin || state_.neighbour_builds == 0 || last <= 0.0) return settings_.skin;
+  const double lasted = static_cast<double>(std::max(1LL, state_.steps - state_.list_built_step));
+  const double rho = static_cast<double>(state_.neighbours.outer_shell_pairs) /
+                     (static_cast<double>(state_.particles.size()) * 0.5 * last);
+  double skin = rho > 0.0 ? std::sqrt(rebuild_cost_in_pair_tests * last / (rho * lasted)) : settings_.skin;
+  skin = std::clamp(skin, 0.5 * last, 2.0 * last);
+  return std::clamp(skin, thinnest_skin_fraction * settings_.skin, settings_.skin);
+}
+
 void Simulation::rebuild_neighbours() {
   Particles& p = state_.particles;
-  // Reorder by cell: the history moves with the particles it belongs to.
+  const double skin = next_skin();
+  // Reorder by cell (cells of the largest skin, whatever this list's): the history moves with the
+  // particles it belongs to.
   const auto order = NeighbourList::spatial_order(p, pair_cutoff(p, settings_.skin));
   std::vector<std::uint32_t> new_index(order.size());
   for (std::size_t k = 0; k < order.size(); ++k) new_index[order[k]] = static_cast<std::uint32_t>(k);
@@ -112,7 +154,9 @@ void Simulation::rebuild_neighbours() {
     for (std::size_t w = 0; w < s; ++w) wall_stretch[k * s + w] = state_.wall_stretch[order[k] * s + w];
   }
   state_.wall_stretch.swap(wall_stretch);
-  state_.neighbours.build(p, settings_.skin, std::move(history));
+  state_.neighbours.build(p, skin, std::move(history));
+  state_.skin = skin;
+  state_.list_built_step = state_.steps;
   state_.reference_x = p.x;
   state_.reference_y = p.y;
   state_.reference_z = p.z;
@@ -253,7 +297,8 @@ void Simulation::forces_on_block(std::size_t block, double spring_dt, ContactScr
   for (std::size_t first = block * particles_per_block; first < end; first += particles_per_batch) {
     forces_on_particles(first, std::min(end, first + particles_per_batch), spring_dt, scratch, tally);
   }
-  tally.max_displacement2 = tallies_[block].max_displacement2;
+  tally.max_move2 = tallies_[block].max_move2;
+  tally.displacements = tallies_[block].displacements;
   tally.speed_bound = tallies_[block].speed_bound;
   tally.relative_speed_bound = tallies_[block].relative_speed_bound;
   tally.velocity_sum = tallies_[block].velocity_sum;
@@ -548,12 +593,29 @@ void Simulation::finish_block(std::size_t block, bool drift_next) {
   drifted.speed_bound = std::max(drifted.speed_bound, std::abs(v_step.x) + std::abs(v_step.y) + std::abs(v_step.z));
   drifted.relative_speed_bound = std::max(drifted.relative_speed_bound, relative_speed);
   drifted.velocity_sum += v_step;
-  const double dx = x.x - state_.reference_x[i], dy = x.y - state_.reference_y[i], dz = x.z - state_.reference_z[i];
-  drifted.max_displacement2 = std::max(drifted.max_displacement2, mul_add(dz, dz, mul_add(dy, dy, dx * dx)));
+  drifted.displacements.add(x - Vec3{state_.reference_x[i], state_.reference_y[i], state_.reference_z[i]});
+  const Vec3 m = x - Vec3{scan_x_[i], scan_y_[i], scan_z_[i]};
+  drifted.max_move2 = std::max(drifted.max_move2, mul_add(m.z, m.z, mul_add(m.y, m.y, m.x * m.x)));
+}
+
+void Simulation::DisplacementBox::add(const Vec3& d) {
+  low = {std::min(low.x, d.x), std::min(low.y, d.y), std::min(low.z, d.z)};
+  high = {std::max(high.x, d.x), std::max(high.y, d.y), std::max(high.z, d.z)};
+}
+
+void Simulation::DisplacementBox::add(const DisplacementBox& b) {
+  add(b.low);
+  add(b.high);
+}
+
+double Simulation::DisplacementBox::half_diagonal() const {
+  const Vec3 extent = high - low;
+  return 0.5 * std::sqrt(dot(extent, extent));
 }
 
 void Simulation::record_drift(std::size_t block, const DriftTally& drifted) {
-  tallies_[block].max_displacement2 = drifted.max_displacement2;
+  tallies_[block].max_move2 = drifted.max_move2;
+  tallies_[block].displacements = drifted.displacements;
   tallies_[block].speed_bound = drifted.speed_bound;
   tallies_[block].relative_speed_bound = drifted.relative_speed_bound;
   tallies_[block].velocity_sum = drifted.velocity_sum;
@@ -569,18 +631,24 @@ void Simulation::kick_drift_block(std::size_t block) {
 }
 
 void Simulation::choose_wall_scan(double spring_dt) {
-  // A wall with gap g at the scan has a gap of at least g - skin - (its travel since) now, and acts
-  // only within half a step's travel (forces_on_particles); the lists hold while that stays short.
+  // A wall with gap g at the scan has a gap of at least g - (the particle's move since) - (the wall's
+  // travel since) now, and acts only within half a step's travel (forces_on_particles); the lists
+  // hold while that stays short. Their width is two of the largest skins, whatever the pair list's.
   const double skin = settings_.skin;
   double reach = 0.0;
   for (const SurfaceNow& w : walls_now_) reach = std::max(reach, 0.5 * spring_dt * (speed_bound_ + w.speed_bound));
   scan_walls_ = !settings_.particle_contacts || !walls_scanned_since_build_;
   for (std::size_t w = 0; w < walls_now_.size() && !scan_walls_; ++w) {
     const double travel = std::abs(dot(walls_now_[w].point - wall_scan_point_[w], walls_now_[w].inward));
-    scan_walls_ = wall_scan_gap_ - (1.0 + 1e-9) * skin - travel <= reach;  // a margin for rounding
+    scan_walls_ = wall_scan_gap_ - (1.0 + 1e-9) * largest_move_ - travel <= reach;  // a margin for rounding
   }
   if (!scan_walls_) return;
   wall_scan_gap_ = 2.0 * skin + reach;
+  if (settings_.particle_contacts) {
+    scan_x_ = state_.particles.x;
+    scan_y_ = state_.particles.y;
+    scan_z_ = state_.particles.z;
+  }
   wall_scan_point_.clear();
   for (const SurfaceNow& w : walls_now_) wall_scan_point_.push_back(w.point);
   walls_scanned_since_build_ = true;
@@ -604,10 +672,13 @@ void Simulation::compute_forces(double spring_dt, bool drift_next) {
                           std::abs(v.x) + std::abs(v.y) + std::abs(v.z)});
   }
   speed_bound_ = relative_speed_bound_ = 0.0;
+  double max_move2 = 0.0;
   for (const auto& tally : tallies_) {
     speed_bound_ = std::max(speed_bound_, tally.speed_bound);
     relative_speed_bound_ = std::max(relative_speed_bound_, tally.relative_speed_bound);
+    max_move2 = std::max(max_move2, tally.max_move2);
   }
+  largest_move_ = std::sqrt(max_move2);
   if (drift_next) choose_reference_velocity();
   choose_wall_scan(spring_dt);
   bool any_shared = false;
@@ -657,15 +728,10 @@ void Simulation::advance(long long steps) {
   // is at a whole step.
   choose_reference_velocity();
   for_each_block([&](std::size_t b) { kick_drift_block(b); });
-  const double half_skin2 = 0.25 * settings_.skin * settings_.skin;
   for (long long k = 0; k < steps; ++k) {
     ++state_.steps;
     state_.time = static_cast<double>(state_.steps) * settings_.time_step;
-    if (settings_.particle_contacts) {
-      double max_d2 = 0.0;
-      for (const auto& t : tallies_) max_d2 = std::max(max_d2, t.max_displacement2);
-      if (max_d2 > half_skin2) rebuild_neighbours();
-    }
+    if (settings_.particle_contacts && list_expired()) rebuild_neighbours();
     compute_forces(settings_.time_step, k + 1 < steps);
     if (team_->size() > 1 && ++steps_since_split_ >= rebalance_steps) rebalance();
   }

@@ -5,8 +5,14 @@
 //     v += dt/2 F/m, omega += dt/2 T/I;  x += dt v;  F, T at the new positions;  v, omega += dt/2 ...
 // The contact forces see the velocities predicted at the new time, v + dt/2 F_old/m (second order;
 // the half-step velocity would lag the dashpots by dt/2, a first-order error in the restitution).
-// Contacts between particles come from a Verlet list rebuilt when a particle has moved half the
-// skin; a scene without particle-particle contacts builds none. In the frame of a rigid vibrating
+// Contacts between particles come from a Verlet list rebuilt when the particles have moved apart
+// by up to the skin: their displacements since the build, less a common one, are at most half the
+// skin (so a bed that moves as a whole keeps its list); a scene without particle-particle contacts
+// builds none. Each list's skin is chosen at its
+// build from how long the last one lasted (next_skin): a thin skin in a slow, dense bed, a thick
+// one in flight; the forces do not depend on it, only the particle order and so the rounding (the
+// choice is made from the state alone, so it is the same on any thread count and after a restart).
+// In the frame of a rigid vibrating
 // box gravity is replaced by g - a_box(t) and the walls stand still (exact for a rigid box).
 // The force loop runs over fixed blocks of particles: each pair's force is computed once, on the
 // block of its first particle, and added to its second in a fixed order, so the trajectory is
@@ -29,6 +35,7 @@
 #include "dem_reference/plane_wall.hpp"
 
 #include <chrono>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <type_traits>
@@ -40,7 +47,8 @@ struct EngineSettings {
   double time_step = 0.0;                        // s
   Vec3 gravity{0.0, 0.0, -gravity_acceleration};                 // m/s^2, in the lab frame
   bool particle_contacts = true;                 // false: no neighbour search at all
-  double skin = 0.0;                             // m, Verlet skin
+  double skin = 0.0;                             // m, Verlet skin (the largest, when adaptive)
+  bool adaptive_skin = true;                     // each list's skin chosen in [skin / 10, skin]
   std::optional<SinusoidalMotion> frame_motion;  // set: integrate in the frame of a box moving so
   unsigned threads = 1;
 };
@@ -67,6 +75,8 @@ struct EngineState {
   double time = 0.0;
   long long steps = 0;
   long long neighbour_builds = 0;
+  double skin = 0.0;               // m, of the current neighbour list
+  long long list_built_step = 0;   // the step at which it was built
   double dissipated = 0.0, boundary_work = 0.0, stored = 0.0;
   double max_overlap_fraction = 0.0;  // over the whole run
   double last_max_overlap_fraction = 0.0;  // at the last step
@@ -94,8 +104,18 @@ class Simulation {
   std::size_t surface_count() const { return walls_.size() + (plate_ ? 1 : 0); }
 
  private:
+  // The smallest box holding a set of displacement vectors (combined by min and max, so in any order).
+  struct DisplacementBox {
+    Vec3 low{inf, inf, inf}, high{-inf, -inf, -inf};
+    static constexpr double inf = std::numeric_limits<double>::infinity();
+    void add(const Vec3& d);
+    void add(const DisplacementBox& b);
+    double half_diagonal() const;
+  };
   struct BlockTally {
-    double dissipated = 0.0, boundary_work = 0.0, stored = 0.0, max_overlap = 0.0, max_displacement2 = 0.0;
+    double dissipated = 0.0, boundary_work = 0.0, stored = 0.0, max_overlap = 0.0;
+    double max_move2 = 0.0;             // largest squared move of the block's particles since the wall scan
+    DisplacementBox displacements;      // of the block's particles since the list build
     double speed_bound = 0.0;  // largest |vx| + |vy| + |vz| of the block's predicted velocities
     double relative_speed_bound = 0.0;  // largest |v - reference_velocity_|_1 of the same
     Vec3 velocity_sum;                  // of the same
@@ -111,13 +131,16 @@ class Simulation {
   void kick_drift_block(std::size_t block);
   // The first kick and the drift of one particle, and what the drift tells of the next step.
   struct DriftTally {
-    double max_displacement2 = 0.0, speed_bound = 0.0, relative_speed_bound = 0.0;
+    double max_move2 = 0.0, speed_bound = 0.0, relative_speed_bound = 0.0;
+    DisplacementBox displacements;
     Vec3 velocity_sum;
   };
   void kick_drift(std::size_t i, const Vec3& f, const Vec3& t, Vec3 v, Vec3 w, DriftTally& drifted);
   void record_drift(std::size_t block, const DriftTally& drifted);
   void mark_shared_blocks();
   void rebuild_neighbours();
+  bool list_expired() const;
+  double next_skin() const;
   Vec3 effective_gravity(double t) const;
   std::size_t block_end(std::size_t block) const;
 
@@ -177,14 +200,16 @@ class Simulation {
   std::vector<double> sqrt_mass_;          // of each particle (its sqrt(m_eff) against a wall)
   aligned_vector<std::uint32_t> wall_active_;
   // The walls each particle can reach before the next scan (bit w: walls_[w]): a wall whose gap
-  // exceeded wall_scan_gap_ at the scan cannot close it while the particle has moved at most a
-  // skin (it moves at most half a skin from the positions of the list build, on either side of the
-  // scan) and the wall at most what is tracked since, so the force loop tests only these walls. A
-  // scan tests every wall: after a list build (which reorders the particles), when a wall has moved
-  // too far, and every step in a scene without a neighbour list (no displacement is bounded there).
+  // exceeded wall_scan_gap_ at the scan cannot close it while the particle has moved less than
+  // that gap less the wall's travel since (the drift tracks each particle's move from where it was
+  // at the scan), so the force loop tests only these walls. A scan tests every wall: after a list
+  // build (which reorders the particles), when a particle or a wall has moved too far, and every
+  // step in a scene without a neighbour list.
   aligned_vector<std::uint32_t> wall_candidates_;
   bool scan_walls_ = true, walls_scanned_since_build_ = false;
   double wall_scan_gap_ = 0.0;
+  aligned_vector<double> scan_x_, scan_y_, scan_z_;  // positions at the last scan
+  double largest_move_ = 0.0;                        // of any particle since then
   std::vector<Vec3> wall_scan_point_;  // each wall's point at the last scan
   std::optional<FlexiblePlate> plate_;
   SpringDashpotLaw law_;

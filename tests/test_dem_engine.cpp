@@ -104,6 +104,14 @@ TEST_CASE("neighbour list: every pair within the cut-off, and only those, agains
   }
   CHECK(listed == expected);
   CHECK(!expected.empty());
+  // The outer half of the skin, which the adaptive skin reads, counted by brute force too.
+  std::size_t outer = 0;
+  for (const auto& [i, j] : expected) {
+    const double d = std::hypot(p.x[j] - p.x[i], p.y[j] - p.y[i], p.z[j] - p.z[i]);
+    if (d >= p.radius[i] + p.radius[j] + 0.5 * skin) ++outer;
+  }
+  CHECK(nl.outer_shell_pairs == outer);
+  CHECK(outer > 0);
   // The transposed index lists each pair once under its second particle.
   std::size_t columns = 0;
   for (std::uint32_t j = 0; j < p.size(); ++j) {
@@ -113,6 +121,49 @@ TEST_CASE("neighbour list: every pair within the cut-off, and only those, agains
     }
   }
   CHECK(columns == listed.size());
+}
+
+TEST_CASE("adaptive skin: thinner lists in a settled bed, the same motion as the fixed skin", "[dem][neighbours]") {
+  // 400 beads poured into a closed box with friction and damping, then run on: each list's skin is
+  // chosen from how long the last one lasted. The forces must be those of a fixed-skin list: a pair
+  // that came within contact while missing from a list would change the motion far beyond the
+  // rounding, which the different particle order changes.
+  auto scene = [](bool adaptive) {
+    Scene s;
+    s.t_end = 1.0;
+    s.material = {2500.0, 0.7, 0.5, 0.3, std::nullopt, 0.05, 0.5};
+    s.fill = FillSpec{400, 0.5e-3, 0.05e-3, 2.0, {0, 0, 0}, {4e-3, 4e-3, 8e-3}, {}, 0.5, 0.02, 7};
+    s.box = BoxSpec{{0, 0, 0}, {4e-3, 4e-3, 8e-3}, false, {}, false};
+    s.adaptive_skin = adaptive;
+    return s;
+  };
+  DerivedParameters d;
+  auto fixed = build_simulation(scene(false), 1, &d);
+  auto adaptive = build_simulation(scene(true), 1, &d);
+  auto largest_deviation = [&] {
+    const Particles &a = fixed->particles(), &b = adaptive->particles();
+    std::vector<std::size_t> at(a.size());
+    for (std::size_t k = 0; k < b.size(); ++k) at[static_cast<std::size_t>(b.id[k])] = k;
+    double worst = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const std::size_t k = at[static_cast<std::size_t>(a.id[i])];
+      worst = std::max(worst, std::hypot(a.x[i] - b.x[k], a.y[i] - b.y[k], a.z[i] - b.z[k]));
+    }
+    return worst;
+  };
+  const long long steps = std::llround(2e-3 / d.time_step);
+  fixed->advance(steps);
+  adaptive->advance(steps);
+  INFO("after " << steps << " steps: " << adaptive->state().neighbour_builds << " builds (fixed skin "
+                << fixed->state().neighbour_builds << "), skin " << adaptive->state().skin / d.skin << " of "
+                << d.skin << " m, largest deviation " << largest_deviation() << " m");
+  CHECK(adaptive->state().neighbour_builds > fixed->state().neighbour_builds);
+  CHECK(largest_deviation() < 1e-12);
+  CHECK(adaptive->energy().balance() == Approx(fixed->energy().balance()).epsilon(1e-12));
+  // Settled (the beads land by 0.05 s), the bed keeps a thin list.
+  adaptive->advance(std::llround(0.1 / d.time_step) - steps);
+  INFO("at 0.1 s: skin " << adaptive->state().skin / d.skin << " of the largest");
+  CHECK(adaptive->state().skin < 0.5 * d.skin);
 }
 
 TEST_CASE("flexible plate: self-weight bending equals plate_mechanics' Navier series", "[dem][plate]") {
