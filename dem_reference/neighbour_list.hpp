@@ -5,7 +5,8 @@
 //     in j. The transposed index lists, for each particle, the pairs in which it is the j.
 //   - `spatial_order` sorts particles by cell (the axis of fewest cells fastest), so that neighbours
 //     are near in memory.
-//   - The list stays valid while no particle has moved more than skin / 2 since the build.
+//   - The list stays valid while the particles' displacements since the build, less a common one,
+//     stay below skin / 2 (Simulation::list_expired).
 // Everything is deterministic: the same positions give the same list whatever the thread count.
 #pragma once
 
@@ -39,8 +40,9 @@ class NeighbourList {
   // Permutation (new index k holds old particle order[k]) that sorts particles by grid cell.
   static std::vector<std::uint32_t> spatial_order(const Particles& p, double cell_width);
 
-  // Builds the pairs for the current positions (cells of width pair_cutoff(p, skin)); springs of pairs in `history` (indices in the
-  // current numbering, i < j) are carried over, all others start at zero.
+  // Builds the pairs for the current positions (cells of width pair_cutoff(p, skin)); springs of
+  // pairs in `history` (indices in the current numbering, i < j) are carried over, all others start
+  // at zero.
   void build(const Particles& p, double skin, std::vector<PairHistory> history);
 
   // The pairs with a non-zero spring, for carrying across a reordering or into a checkpoint.
