@@ -110,7 +110,7 @@ bool Simulation::list_expired() const {
 double Simulation::next_skin() const {
   // Per particle and step a list of skin s costs c_pair (L_0 + rho s) in pair tests, rho the pairs
   // per unit of gap beyond contact, and c_build / n(s) in builds, with n(s) = n_last s / s_last
-  // steps between builds (the fastest particle travels s / 2 in n(s)). The least cost is at
+  // steps between builds (the particles keep spreading at the pace they did). The least cost is at
   // s^2 = (c_build / c_pair) s_last / (rho n_last). rho is read from the last list's outer half
   // shell (the pairs a wider skin would add), c_build / c_pair was measured on the Faraday box
   // (docs/dem.md); the step from one list to the next is at most a factor of 2 each way.

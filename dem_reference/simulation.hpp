@@ -9,8 +9,8 @@
 // by up to the skin: their displacements since the build, less a common one, are at most half the
 // skin (so a bed that moves as a whole keeps its list); a scene without particle-particle contacts
 // builds none. Each list's skin is chosen at its
-// build from how long the last one lasted (next_skin): a thin skin in a slow, dense bed, a thick
-// one in flight; the forces do not depend on it, only the particle order and so the rounding (the
+// build from how long the last one lasted (next_skin): thin where lists last long, thicker where
+// the particles spread fast; the forces do not depend on it, only the particle order and so the rounding (the
 // choice is made from the state alone, so it is the same on any thread count and after a restart).
 // In the frame of a rigid vibrating
 // box gravity is replaced by g - a_box(t) and the walls stand still (exact for a rigid box).
