@@ -21,7 +21,7 @@ namespace {
 nlohmann::json energy_json(const dem::EnergyBudget& e) {
   return {{"kinetic_translational", e.kinetic_translational}, {"kinetic_rotational", e.kinetic_rotational},
           {"potential", e.potential}, {"stored", e.stored}, {"dissipated", e.dissipated},
-          {"boundary_work", e.boundary_work}, {"balance", e.balance()}};
+          {"boundary_work", e.boundary_work}, {"removed", e.removed}, {"balance", e.balance()}};
 }
 
 struct RunArgs {
@@ -45,7 +45,7 @@ void run_verb(const RunArgs& a, CLI::App* verb) {
   if (a.threads < 1) throw InputError("--threads = 0: must be at least 1");
   const auto r = dem::run_scene(scene, o);
   nlohmann::json j{{"scene", a.scene}, {"name", scene.name}, {"out", a.out}, {"threads", a.threads},
-                   {"steps", r.steps}, {"total_steps", r.total_steps}, {"particles", r.particles},
+                   {"steps", r.steps}, {"total_steps", r.total_steps}, {"particles", r.particles}, {"removed_particles", r.removed_particles},
                    {"t_start", r.t_start}, {"t_end", r.t_end}, {"wall_time_s", r.wall_time_s},
                    {"stepping_time_s", r.stepping_time_s}, {"particle_steps_per_s", r.particle_steps_per_s},
                    {"max_overlap_fraction", r.max_overlap_fraction}, {"overlap_limit", scene.overlap_limit},

@@ -108,7 +108,7 @@ void add_validate_commands(CLI::App& app) {
     struct Args { std::string scene = std::string(NVS_SCENES_DIR) + "/poured_pile.toml"; unsigned threads = 1; bool json = false; };
     auto a = std::make_shared<Args>();
     auto* v = validate->add_subcommand("repose", "angle of repose of a pile poured with the chapter 3 parameters, against the thesis's 22.7 degrees");
-    v->add_option("--scene", a->scene, "the pile's scene (default data/scenes/poured_pile.toml)");
+    v->add_option("--scene", a->scene, "the pile's scene (default data/scenes/poured_pile.toml; data/scenes/slumped_block.toml slumps a block instead)");
     v->add_option("--threads", a->threads, "threads");
     v->add_flag("--json", a->json, "print one JSON object on stdout");
     v->callback([a] {
@@ -120,8 +120,15 @@ void add_validate_commands(CLI::App& app) {
                        {"kinetic_energy_end", r.kinetic_energy_end}, {"particles", r.particles}, {"steps", r.steps},
                        {"max_overlap_fraction", r.max_overlap_fraction}, {"wall_time_s", r.wall_time_s}, {"scene", a->scene}};
       std::ostringstream text;
-      text << "angle of repose: " << r.angle_deg << " degrees (flanks " << r.left_deg << " and " << r.right_deg
-           << "), thesis " << thesis_angle_deg << "\n";
+      if (std::isnan(r.angle_deg)) {
+        // A flank with under two columns between 20 % and 80 % of the peak height has no slope to fit.
+        text << "no heap: the surface has " << r.left_columns << " and " << r.right_columns
+             << " columns on its flanks (at least 2 each are needed); peak height " << r.peak_height_m << " m; flanks "
+             << r.left_deg << " and " << r.right_deg << " degrees; thesis " << thesis_angle_deg << "\n";
+      } else {
+        text << "angle of repose: " << r.angle_deg << " degrees (flanks " << r.left_deg << " and " << r.right_deg
+             << "), thesis " << thesis_angle_deg << "\n";
+      }
       report(a->json, j, text.str());
     });
   }

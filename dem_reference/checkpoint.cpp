@@ -14,7 +14,10 @@ namespace nvs::dem {
 namespace {
 
 constexpr char magic[8] = {'N', 'V', 'S', 'D', 'E', 'M', 'C', 'K'};
-constexpr std::uint32_t format_version = 2;
+// Format 3 adds the particles removed beyond the plate's rim (count and energy); format 2, which
+// lacks them, is read as having removed none.
+constexpr std::uint32_t format_version = 3;
+constexpr std::uint32_t oldest_readable_format = 2;
 
 class Writer {
  public:
@@ -95,6 +98,8 @@ void write_checkpoint(const std::filesystem::path& path, const Simulation& sim) 
   for (const double v : {s.time, s.dissipated, s.boundary_work, s.stored, s.max_overlap_fraction, s.last_max_overlap_fraction, s.skin}) w.value(v);
   for (const long long v : {s.steps, s.neighbour_builds, s.contacts, s.list_built_step}) w.value(v);
   w.value(static_cast<std::uint8_t>(s.forces_ready));
+  w.value(s.removed_energy);
+  w.value(s.removed_particles);
   write_file_atomically(path, w.bytes_);
 }
 
@@ -105,10 +110,14 @@ void restore_checkpoint(const std::filesystem::path& path, Simulation& sim) {
   char head[sizeof magic];
   for (char& c : head) c = r.value<char>();
   if (std::memcmp(head, magic, sizeof magic) != 0) r.fail("not an nvs DEM checkpoint");
-  if (const auto v = r.value<std::uint32_t>(); v != format_version) r.fail("format version " + std::to_string(v) + ", expected " + std::to_string(format_version));
+  const auto version = r.value<std::uint32_t>();
+  if (version < oldest_readable_format || version > format_version) {
+    r.fail("format version " + std::to_string(version) + ", expected " + std::to_string(oldest_readable_format) + " to " +
+           std::to_string(format_version));
+  }
   const auto n = r.value<std::uint64_t>(), surfaces = r.value<std::uint64_t>();
   const auto dt = r.value<double>();
-  if (n != sim.particles().size() || surfaces != sim.surface_count() || dt != sim.settings().time_step) {
+  if (n > sim.particles().size() || surfaces != sim.surface_count() || dt != sim.settings().time_step) {
     r.fail("written for " + std::to_string(n) + " particles, " + std::to_string(surfaces) + " surfaces and time step " +
            format_double(dt) + "; the scene has " + std::to_string(sim.particles().size()) + ", " +
            std::to_string(sim.surface_count()) + " and " + format_double(sim.settings().time_step));
@@ -129,6 +138,10 @@ void restore_checkpoint(const std::filesystem::path& path, Simulation& sim) {
   for (double* v : {&s.time, &s.dissipated, &s.boundary_work, &s.stored, &s.max_overlap_fraction, &s.last_max_overlap_fraction, &s.skin}) *v = r.value<double>();
   for (long long* v : {&s.steps, &s.neighbour_builds, &s.contacts, &s.list_built_step}) *v = r.value<long long>();
   s.forces_ready = r.value<std::uint8_t>() != 0;
+  if (version >= 3) {
+    s.removed_energy = r.value<double>();
+    s.removed_particles = r.value<long long>();
+  }
   if (!r.at_end()) r.fail("trailing bytes");
   sim.restore(std::move(s));
 }

@@ -2,7 +2,8 @@
 // neighbour list with every tangential spring, the wall springs, the list's reference positions,
 // time, step count and energy accumulators) in a binary file, so that a restart continues bit for
 // bit. The file starts with a magic string and a format version and records the particle and
-// surface counts and the time step, which must match the scene it is restarted with.
+// surface counts and the time step, which must match the scene it is restarted with (the particles
+// may be fewer: those removed beyond the plate's rim).
 #pragma once
 
 #include "dem_reference/simulation.hpp"

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 
 namespace nvs::dem {
 
@@ -25,9 +24,9 @@ struct CellGrid {
   std::array<int, 3> axis{0, 1, 2};  // fastest first
 
   CellGrid(const Particles& p, double min_width) {
-    Vec3 lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
-    Vec3 hi = -lo;
-    for (std::size_t i = 0; i < p.size(); ++i) {
+    // One cell at the origin when there are no particles (all of them may have left a plate).
+    Vec3 lo = p.size() ? p.position(0) : Vec3{}, hi = lo;
+    for (std::size_t i = 1; i < p.size(); ++i) {
       lo = {std::min(lo.x, p.x[i]), std::min(lo.y, p.y[i]), std::min(lo.z, p.z[i])};
       hi = {std::max(hi.x, p.x[i]), std::max(hi.y, p.y[i]), std::max(hi.z, p.z[i])};
     }

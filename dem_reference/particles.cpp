@@ -14,7 +14,7 @@ constexpr double sphere_inertia_factor = 2.0 / 5.0;
 
 template <class T>
 void permute_array(aligned_vector<T>& values, const std::vector<std::uint32_t>& order) {
-  aligned_vector<T> out(values.size());
+  aligned_vector<T> out(order.size());
   for (std::size_t k = 0; k < order.size(); ++k) out[k] = values[order[k]];
   values.swap(out);
 }

@@ -29,7 +29,8 @@ struct Particles {
   Vec3 position(std::size_t i) const { return {x[i], y[i], z[i]}; }
   Vec3 velocity(std::size_t i) const { return {vx[i], vy[i], vz[i]}; }
   Vec3 angular_velocity(std::size_t i) const { return {wx[i], wy[i], wz[i]}; }
-  // Applies the same permutation to every array: new index k holds old particle order[k].
+  // Applies the same reordering to every array: new index k holds old particle order[k] (a subset
+  // of the particles keeps only those).
   void permute(const std::vector<std::uint32_t>& order);
 };
 

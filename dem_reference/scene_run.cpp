@@ -27,7 +27,8 @@ long long interval_steps(double every, double dt, long long fallback) {
 void add_energy_row(CsvText& csv, const Simulation& sim) {
   const EnergyBudget e = sim.energy();
   csv << sim.time() << e.kinetic_translational << e.kinetic_rotational << e.potential << e.stored << e.dissipated
-      << e.boundary_work << e.balance() << sim.state().last_max_overlap_fraction << sim.state().contacts;
+      << e.boundary_work << e.balance() << sim.state().last_max_overlap_fraction << sim.state().contacts << e.removed
+      << static_cast<long long>(sim.particles().size());
   csv.end_row();
 }
 
@@ -55,7 +56,7 @@ SceneRunReport run_scene(const Scene& scene, const SceneRunOptions& options) {
   if (options.write_snapshots) ensure_directory(options.out / "snapshots", "--out");
   PvdCollection pvd(options.out / "particles.pvd");
   CsvText energies({"time", "kinetic_translational", "kinetic_rotational", "potential", "stored", "dissipated",
-                    "boundary_work", "balance", "max_overlap_fraction", "contacts"});
+                    "boundary_work", "balance", "max_overlap_fraction", "contacts", "removed", "particles"});
   CsvText pattern({"time", "near_nodal_lines", "near_antinodes"});
   auto pattern_row = [&] {
     if (!sim->plate()) return;
@@ -76,7 +77,7 @@ SceneRunReport run_scene(const Scene& scene, const SceneRunOptions& options) {
   add_energy_row(energies, *sim);
   pattern_row();
   snapshot();
-  double stepping = 0.0;
+  double stepping = 0.0, particle_steps = 0.0;
   long long step = first_step;
   while (step < last_step) {
     // Advance to the next output of any kind.
@@ -84,8 +85,10 @@ SceneRunReport run_scene(const Scene& scene, const SceneRunOptions& options) {
     const long long target = std::min({last_step, next_multiple(snapshot_every), next_multiple(energy_every),
                                        next_multiple(checkpoint_every)});
     const auto t0 = std::chrono::steady_clock::now();
+    const auto particles_before = static_cast<double>(sim->particles().size());
     sim->advance(target - step);
     stepping += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    particle_steps += 0.5 * (particles_before + static_cast<double>(sim->particles().size())) * static_cast<double>(target - step);
     step = target;
     if (step % energy_every == 0 || step == last_step) {
       add_energy_row(energies, *sim);
@@ -111,9 +114,10 @@ SceneRunReport run_scene(const Scene& scene, const SceneRunOptions& options) {
   report.steps = run_steps;
   report.total_steps = sim->state().steps;
   report.particles = sim->particles().size();
+  report.removed_particles = sim->state().removed_particles;
   report.t_end = sim->time();
   report.stepping_time_s = stepping;
-  report.particle_steps_per_s = stepping > 0.0 ? static_cast<double>(run_steps) * static_cast<double>(report.particles) / stepping : 0.0;
+  report.particle_steps_per_s = stepping > 0.0 ? particle_steps / stepping : 0.0;
   report.max_overlap_fraction = sim->state().max_overlap_fraction;
   report.overlap_limit_exceeded = report.max_overlap_fraction > scene.overlap_limit;
   report.neighbour_builds = sim->state().neighbour_builds;

@@ -1,6 +1,7 @@
 // Running a scene to its end with its outputs (the `nvs dem run` verb):
 //   DIR/energies.csv   time series: time, kinetic (translational, rotational), potential, stored,
-//                      dissipated, boundary_work, balance, max_overlap_fraction, contacts
+//                      dissipated, boundary_work, balance, max_overlap_fraction, contacts, removed
+//                      (the energy carried off by particles removed beyond a plate's rim), particles
 //   DIR/particles.pvd  with DIR/snapshots/particles_NNNNNN.vtp (ParaView)
 //   DIR/checkpoint.bin at every checkpoint interval and at the end (restart with --restart)
 //   DIR/plate_pattern.csv, DIR/plate_positions.csv  with a flexible plate: the shares of beads near
@@ -28,11 +29,12 @@ struct SceneRunOptions {
 struct SceneRunReport {
   long long steps = 0;             // taken in this run
   long long total_steps = 0;       // since the scene's start
-  std::size_t particles = 0;
+  std::size_t particles = 0;       // at the end
+  long long removed_particles = 0; // since the scene's start, beyond a plate's rim
   double t_start = 0.0, t_end = 0.0;
   double wall_time_s = 0.0;        // whole run
   double stepping_time_s = 0.0;    // time steps only
-  double particle_steps_per_s = 0.0;
+  double particle_steps_per_s = 0.0;  // with particles removed, each output interval counts the mean of its two counts
   double max_overlap_fraction = 0.0;
   bool overlap_limit_exceeded = false;
   long long neighbour_builds = 0;

@@ -41,24 +41,15 @@ Simulation::Simulation(Particles particles, std::vector<PlaneWall> walls, std::o
     throw InputError("the scene has " + std::to_string(surface_count()) + " walls and plates; at most 32 are supported");
   }
   state_.wall_stretch.assign(n * surface_count(), Vec3{});
-  wall_active_.assign(n, 0);
-  wall_candidates_.assign(n, 0);
   state_.reference_x = state_.particles.x;
   state_.reference_y = state_.particles.y;
   state_.reference_z = state_.particles.z;
-  scan_x_ = state_.particles.x;
-  scan_y_ = state_.particles.y;
-  scan_z_ = state_.particles.z;
   state_.neighbours.row_start.assign(n + 1, 0);
   state_.neighbours.column_start.assign(n + 1, 0);
-  placement_.resize(n);
-  motion_.resize(n);
-  relative_speed_.resize(n);
-  tallies_.resize((n + particles_per_block - 1) / particles_per_block);
+  size_particle_arrays();
   team_ = std::make_unique<WorkerTeam>(std::max(1u, settings_.threads));
   for (std::size_t k = 0; k < team_->size(); ++k) scratch_.push_back(std::make_unique<ContactScratch>());
-  reaction_force_.assign(n, Vec3{});
-  reaction_torque_.assign(n, Vec3{});
+  removes_departed_ = plate_.has_value() && walls_.empty();
   if (plate_) plate_secant_ = std::sqrt(1.0 + std::pow(plate_->steepest_slope(), 2));
   state_.skin = settings_.skin;
   if (settings_.particle_contacts) {
@@ -71,14 +62,107 @@ Simulation::Simulation(Particles particles, std::vector<PlaneWall> walls, std::o
 Simulation::~Simulation() = default;
 
 void Simulation::restore(EngineState state) {
-  if (state.particles.size() != state_.particles.size() || state.wall_stretch.size() != state_.wall_stretch.size()) {
-    throw InputError("checkpoint holds " + std::to_string(state.particles.size()) + " particles and " +
-                     std::to_string(state.wall_stretch.size()) + " wall contacts; the scene has " +
-                     std::to_string(state_.particles.size()) + " and " + std::to_string(state_.wall_stretch.size()));
+  const std::size_t n = state.particles.size();
+  if (n > state_.particles.size() || state.wall_stretch.size() != n * surface_count()) {
+    throw InputError("checkpoint holds " + std::to_string(n) + " particles and " + std::to_string(state.wall_stretch.size()) +
+                     " wall contacts; the scene has " + std::to_string(state_.particles.size()) + " particles and " +
+                     std::to_string(surface_count()) + " surfaces");
   }
   state_ = std::move(state);
+  size_particle_arrays();
   walls_scanned_since_build_ = false;
   sync_contact_flags();
+}
+
+void Simulation::size_particle_arrays() {
+  const Particles& p = state_.particles;
+  const std::size_t n = p.size(), blocks = (n + particles_per_block - 1) / particles_per_block;
+  placement_.resize(n);
+  motion_.resize(n);
+  relative_speed_.resize(n);
+  reaction_force_.assign(n, Vec3{});
+  reaction_torque_.assign(n, Vec3{});
+  wall_active_.assign(n, 0);
+  wall_candidates_.assign(n, 0);
+  scan_x_ = p.x;
+  scan_y_ = p.y;
+  scan_z_ = p.z;
+  if (tallies_.size() == blocks) return;
+  // The bounds of the last drift hold for any subset of its particles: every block keeps them all.
+  BlockTally bounds;
+  for (const auto& t : tallies_) {
+    bounds.max_move2 = std::max(bounds.max_move2, t.max_move2);
+    bounds.displacements.add(t.displacements);
+    bounds.speed_bound = std::max(bounds.speed_bound, t.speed_bound);
+    bounds.relative_speed_bound = std::max(bounds.relative_speed_bound, t.relative_speed_bound);
+  }
+  tallies_.assign(blocks, bounds);
+}
+
+bool Simulation::find_departed(std::vector<std::uint8_t>& departed) const {
+  const Particles& p = state_.particles;
+  const NeighbourList& nl = state_.neighbours;
+  const FlexiblePlate& plate = *plate_;
+  departed.assign(p.size(), 0);
+  bool any = false;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const bool away = (p.x[i] < 0.0 && p.vx[i] <= 0.0) || (p.x[i] > plate.Lx && p.vx[i] >= 0.0) ||
+                      (p.y[i] < 0.0 && p.vy[i] <= 0.0) || (p.y[i] > plate.Ly && p.vy[i] >= 0.0);
+    if (!away || wall_active_[i] != 0) continue;
+    bool touching = false;
+    if (settings_.particle_contacts) {
+      for (std::uint32_t q = nl.row_start[i]; q < nl.row_start[i + 1]; ++q) touching = touching || pair_active_[q] != 0;
+      for (std::uint32_t k = nl.column_start[i]; k < nl.column_start[i + 1]; ++k) {
+        touching = touching || pair_active_[nl.column_pair[k]] != 0;
+      }
+    }
+    if (touching) continue;
+    departed[i] = 1;
+    any = true;
+  }
+  return any;
+}
+
+void Simulation::account_departed(const std::vector<std::uint8_t>& departed) {
+  const Particles& p = state_.particles;
+  const Vec3 g = effective_gravity(state_.time);
+  const double half_dt = 0.5 * settings_.time_step;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!departed[i]) continue;
+    const Vec3 v = p.velocity(i) + half_dt * g, w = p.angular_velocity(i);
+    state_.removed_energy += 0.5 * p.mass[i] * dot(v, v) + 0.5 / p.inv_inertia[i] * dot(w, w) -
+                             p.mass[i] * dot(settings_.gravity, p.position(i));
+    ++state_.removed_particles;
+  }
+}
+
+void Simulation::remove_departed(const std::vector<std::uint8_t>& departed) {
+  account_departed(departed);
+  std::vector<std::uint32_t> order;
+  for (std::size_t i = 0; i < departed.size(); ++i) {
+    if (!departed[i]) order.push_back(static_cast<std::uint32_t>(i));
+  }
+  keep_particles(order);
+  state_.reference_x = state_.particles.x;
+  state_.reference_y = state_.particles.y;
+  state_.reference_z = state_.particles.z;
+  state_.neighbours.row_start.assign(order.size() + 1, 0);
+  state_.neighbours.column_start.assign(order.size() + 1, 0);
+  sync_contact_flags();
+}
+
+void Simulation::keep_particles(const std::vector<std::uint32_t>& order) {
+  const std::size_t s = surface_count();
+  aligned_vector<Vec3> wall_stretch(order.size() * s);
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    for (std::size_t w = 0; w < s; ++w) wall_stretch[k * s + w] = state_.wall_stretch[order[k] * s + w];
+  }
+  state_.wall_stretch.swap(wall_stretch);
+  state_.particles.permute(order);
+  permute_packed(placement_, order);
+  permute_packed(motion_, order);
+  permute_packed(relative_speed_, order);
+  size_particle_arrays();
 }
 
 std::size_t Simulation::block_end(std::size_t block) const {
@@ -126,15 +210,20 @@ double Simulation::next_skin() const {
   return std::clamp(skin, thinnest_skin_fraction * settings_.skin, settings_.skin);
 }
 
-void Simulation::rebuild_neighbours() {
+void Simulation::rebuild_neighbours(const std::vector<std::uint8_t>* departed) {
   Particles& p = state_.particles;
   const double skin = next_skin();
   // Reorder by cell (cells of the largest skin, whatever this list's): the history moves with the
-  // particles it belongs to.
-  const auto order = NeighbourList::spatial_order(p, pair_cutoff(p, settings_.skin));
-  std::vector<std::uint32_t> new_index(order.size());
+  // particles it belongs to. A departed particle touches nothing, so no history is its.
+  auto order = NeighbourList::spatial_order(p, pair_cutoff(p, settings_.skin));
+  if (departed) {
+    account_departed(*departed);
+    std::erase_if(order, [&](std::uint32_t k) { return (*departed)[k] != 0; });
+  }
+  std::vector<std::uint32_t> new_index(p.size());
   for (std::size_t k = 0; k < order.size(); ++k) new_index[order[k]] = static_cast<std::uint32_t>(k);
   auto history = state_.neighbours.active_history();
+  if (departed) std::erase_if(history, [&](const auto& h) { return (*departed)[h.i] || (*departed)[h.j]; });
   for (auto& h : history) {
     std::uint32_t a = new_index[h.i], b = new_index[h.j];
     if (a > b) {
@@ -144,16 +233,7 @@ void Simulation::rebuild_neighbours() {
     h.i = a;
     h.j = b;
   }
-  p.permute(order);
-  permute_packed(placement_, order);
-  permute_packed(motion_, order);
-  permute_packed(relative_speed_, order);
-  const std::size_t s = surface_count();
-  aligned_vector<Vec3> wall_stretch(state_.wall_stretch.size());
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    for (std::size_t w = 0; w < s; ++w) wall_stretch[k * s + w] = state_.wall_stretch[order[k] * s + w];
-  }
-  state_.wall_stretch.swap(wall_stretch);
+  keep_particles(order);
   state_.neighbours.build(p, skin, std::move(history));
   state_.skin = skin;
   state_.list_built_step = state_.steps;
@@ -731,7 +811,15 @@ void Simulation::advance(long long steps) {
   for (long long k = 0; k < steps; ++k) {
     ++state_.steps;
     state_.time = static_cast<double>(state_.steps) * settings_.time_step;
-    if (settings_.particle_contacts && list_expired()) rebuild_neighbours();
+    if (removes_departed_ && find_departed(departed_)) {
+      if (settings_.particle_contacts) {
+        rebuild_neighbours(&departed_);
+      } else {
+        remove_departed(departed_);
+      }
+    } else if (settings_.particle_contacts && list_expired()) {
+      rebuild_neighbours();
+    }
     compute_forces(settings_.time_step, k + 1 < steps);
     if (team_->size() > 1 && ++steps_since_split_ >= rebalance_steps) rebalance();
   }
@@ -748,6 +836,7 @@ EnergyBudget Simulation::energy() const {
   e.stored = state_.stored;
   e.dissipated = state_.dissipated;
   e.boundary_work = state_.boundary_work;
+  e.removed = state_.removed_energy;
   return e;
 }
 

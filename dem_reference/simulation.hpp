@@ -20,6 +20,11 @@
 // collected first and the contact law is evaluated on SIMD lanes of them (contact_batch.hpp). A
 // block whose forces are complete is kicked and drifted into the next step in the same pass, so
 // one sweep over the particles makes a step.
+// In a scene whose only surface is the plate, a particle beyond the rim that moves away from it and
+// touches nothing has left for good: under gravity alone it keeps its horizontal velocity and never
+// returns over the plate. It is removed at once, and the energy it carries off is kept in the budget.
+// Falling on below the plate it would have widened the list's displacement bound, which then
+// expired every few steps.
 // The gas phase (a later issue) adds a force per particle in the same loop and a grid the scene
 // owns; nothing here depends on it.
 // Outputs: the state, the energy budget (kinetic, potential, stored, dissipated, boundary work),
@@ -60,10 +65,11 @@ struct EnergyBudget {
   double stored = 0.0;              // in the contact springs
   double dissipated = 0.0;          // by dashpots and sliding since the start
   double boundary_work = 0.0;       // done on the particles by moving walls (and the frame's inertial force)
+  double removed = 0.0;             // kinetic and potential, carried off by the particles removed
   double mechanical() const { return kinetic_translational + kinetic_rotational + potential + stored; }
-  // Constant up to the integration error: what the particles have plus what they lost minus what
-  // they were given.
-  double balance() const { return mechanical() + dissipated - boundary_work; }
+  // Constant up to the integration error: what the particles have plus what they lost or carried
+  // off minus what they were given.
+  double balance() const { return mechanical() + dissipated + removed - boundary_work; }
 };
 
 // Everything a restart needs to continue bit for bit (checkpoint.hpp writes it).
@@ -78,6 +84,8 @@ struct EngineState {
   double skin = 0.0;               // m, of the current neighbour list
   long long list_built_step = 0;   // the step at which it was built
   double dissipated = 0.0, boundary_work = 0.0, stored = 0.0;
+  double removed_energy = 0.0;     // J, carried off by the particles that left the plate for good
+  long long removed_particles = 0;
   double max_overlap_fraction = 0.0;  // over the whole run
   double last_max_overlap_fraction = 0.0;  // at the last step
   long long contacts = 0;                  // at the last step
@@ -92,7 +100,8 @@ class Simulation {
 
   void advance(long long steps);
   const EngineState& state() const { return state_; }
-  // Replaces the state by one read from a checkpoint of the same scene.
+  // Replaces the state by one read from a checkpoint of the same scene (which may have lost
+  // particles over the plate's rim since the start).
   void restore(EngineState state);
 
   double time() const { return state_.time; }
@@ -138,8 +147,26 @@ class Simulation {
   void kick_drift(std::size_t i, const Vec3& f, const Vec3& t, Vec3 v, Vec3 w, DriftTally& drifted);
   void record_drift(std::size_t block, const DriftTally& drifted);
   void mark_shared_blocks();
-  void rebuild_neighbours();
+  // Reorders the particles by cell and builds the list; `departed` (if given) flags particles to
+  // remove on the way.
+  void rebuild_neighbours(const std::vector<std::uint8_t>* departed = nullptr);
   bool list_expired() const;
+  // Flags the particles that have left the plate for good (see the file's opening comment); false
+  // if there are none.
+  bool find_departed(std::vector<std::uint8_t>& departed) const;
+  // Removes the flagged particles (in a scene without a neighbour list; with one, rebuild_neighbours).
+  void remove_departed(const std::vector<std::uint8_t>& departed);
+  // Their energy at the step under way, added to the budget: gravity alone acts on them, so their
+  // velocity at the step is the half-step one plus dt/2 g.
+  void account_departed(const std::vector<std::uint8_t>& departed);
+  // Keeps the particles `order` lists, in that order (all of them, or all but the departed), with
+  // everything the engine holds per particle.
+  void keep_particles(const std::vector<std::uint32_t>& order);
+  // Sizes the per-particle work arrays for the current particles (the block tallies keep the
+  // bounds they held, which stay valid for a subset).
+  void size_particle_arrays();
+  bool removes_departed_ = false;  // the plate is the only surface
+  std::vector<std::uint8_t> departed_;
   double next_skin() const;
   Vec3 effective_gravity(double t) const;
   std::size_t block_end(std::size_t block) const;

@@ -51,7 +51,10 @@ TEST_CASE("dem run: JSON contract, outputs, restart bit for bit, same result on 
   CHECK(fs::exists(box.dir / "full" / "energies.csv"));
   const auto energies = csv_rows(read_text(box.dir / "full" / "energies.csv"));
   CHECK(energies.front().front() == "time");
-  CHECK(energies.front().size() == 10);
+  CHECK(energies.front().size() == 12);
+  CHECK(energies.front()[10] == "removed");
+  CHECK(energies.front()[11] == "particles");
+  CHECK(j["removed_particles"] == 0);
 
   // Half the run, then the rest from its checkpoint: the final state equals the full run's.
   REQUIRE(box.nvs("dem run " + quoted(scene) + " --out " + quoted(box.dir / "half") + " --t-end 0.002").status == 0);

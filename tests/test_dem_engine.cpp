@@ -1,18 +1,24 @@
 // The DEM engine against independent values: the damped-oscillator solution for the restitution
 // convention, analytic rolling, energy conservation and the energy budget, a brute-force pair
-// search, the Navier series of plate_mechanics, and the lab frame against the box frame.
+// search, the Navier series of plate_mechanics, the lab frame against the box frame, the angle of
+// repose's surface analysis on a heap of known flanks, and the removal of beads that leave the plate
+// against their free-flight energy.
+#include "dem_reference/checkpoint.hpp"
 #include "dem_reference/contact_parameters.hpp"
 #include "dem_reference/flexible_plate.hpp"
 #include "dem_reference/neighbour_list.hpp"
 #include "dem_reference/scene.hpp"
+#include "dem_reference/scene_file.hpp"
 #include "plate_mechanics/deflection.hpp"
 #include "common/units.hpp"
 #include "plate_mechanics/materials.hpp"
+#include "validation/angle_of_repose.hpp"
 #include "validation/dem_validation.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 #include <random>
 #include <set>
@@ -166,6 +172,42 @@ TEST_CASE("adaptive skin: thinner lists in a settled bed, the same motion as the
   CHECK(adaptive->state().skin < 0.5 * d.skin);
 }
 
+TEST_CASE("angle of repose: the flank fit recovers the slopes of a constructed heap", "[dem][validation]") {
+  // A heap along x with flanks of 15 and 25 degrees, peak at x = 30 mm, 6 mm high: beads at random
+  // x, each column of beads topped at the surface height over its own x.
+  constexpr double radius = 0.25e-3, peak_x = 0.03, peak_h = 6e-3;
+  const double left = std::tan(15.0 * std::numbers::pi / 180.0), right = std::tan(25.0 * std::numbers::pi / 180.0);
+  auto surface = [&](double x) { return std::max(0.0, peak_h - (x < peak_x ? left * (peak_x - x) : right * (x - peak_x))); };
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> along(0.0, 0.06);
+  Particles p;
+  for (int k = 0; k < 4000; ++k) {
+    const double x = along(rng), top = surface(x);
+    if (top < 2.0 * radius) continue;
+    p.add({x, 1e-3, top - radius}, {}, {}, radius, 2500.0);
+    p.add({x, 1e-3, 0.5 * (top - radius)}, {}, {}, radius, 2500.0);
+  }
+  const auto r = validation::heap_flank_angles(p, 0.0, 0.06);
+  CHECK(r.left_deg == Approx(15.0).margin(0.5));
+  CHECK(r.right_deg == Approx(25.0).margin(0.5));
+  CHECK(r.angle_deg == Approx(20.0).margin(0.5));
+  CHECK(r.peak_height_m == Approx(peak_h).margin(0.2e-3));
+  CHECK(r.left_columns >= 10);
+  CHECK(r.right_columns >= 5);
+}
+
+TEST_CASE("shipped scenes: every file in data/scenes loads and builds", "[dem][input]") {
+  int scenes = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(NVS_SOURCE_DIR) / "data" / "scenes")) {
+    if (entry.path().extension() != ".toml") continue;
+    INFO(entry.path().string());
+    DerivedParameters d;
+    CHECK_NOTHROW(build_simulation(load_scene(entry.path()), 1, &d));
+    ++scenes;
+  }
+  CHECK(scenes >= 9);
+}
+
 TEST_CASE("flexible plate: self-weight bending equals plate_mechanics' Navier series", "[dem][plate]") {
   const auto steel = plate::material_or_error("steel", "test");
   const plate::Plate body{0.62, 0.62, 1e-3, steel.E, steel.nu, steel.rho, 0.0, plate::PlateKind::plate};
@@ -180,6 +222,84 @@ TEST_CASE("flexible plate: self-weight bending equals plate_mechanics' Navier se
   const auto c = surface.at(x, y, 0.0);
   CHECK(c.slope_x == Approx((surface.at(x + h, y, 0).height - surface.at(x - h, y, 0).height) / (2 * h)).epsilon(1e-6));
   CHECK(c.slope_y == Approx((surface.at(x, y + h, 0).height - surface.at(x, y - h, 0).height) / (2 * h)).epsilon(1e-6));
+}
+
+TEST_CASE("departed beads: removed beyond the plate's rim, their energy kept, restart and threads bit for bit", "[dem][plate]") {
+  // A 10 cm plate resonating at Gamma = 0.5 with nine beads resting on it, two flying out over its rim
+  // and one beyond the rim flying back in. The two leave the moment they are beyond the rim; having
+  // touched nothing, they carry off exactly the energy they started with (velocity Verlet conserves
+  // it in free flight). The one flying in lands on the plate and stays.
+  Scene s;
+  s.t_end = 1.0;
+  s.plate = PlateSpec{0.1, 0.1, 1, 1, 50.0, 0.5, 0.0, 0.0, false, 1e-3, "steel"};
+  for (int k = 0; k < 9; ++k) s.particles.push_back({{0.03 + 0.02 * (k % 3), 0.03 + 0.02 * (k / 3), 0.5e-3}, {}, {}, 1e-3});
+  s.particles.push_back({{0.098, 0.05, 3e-3}, {0.5, 0.0, 0.1}, {0.0, 20.0, 0.0}, 1e-3});
+  s.particles.push_back({{0.05, 0.099, 2e-3}, {0.1, 0.4, 0.0}, {}, 1e-3});
+  s.particles.push_back({{0.102, 0.05, 4e-3}, {-0.4, 0.0, 0.2}, {}, 1e-3});
+  DerivedParameters d;
+  auto sim = build_simulation(s, 1, &d);
+  const Particles& start = sim->particles();
+  double leaving_energy = 0.0;
+  for (std::size_t i = 0; i < start.size(); ++i) {
+    if (start.id[i] != 9 && start.id[i] != 10) continue;  // the list build has reordered the beads
+    const Vec3 v = start.velocity(i), w = start.angular_velocity(i);
+    leaving_energy += 0.5 * start.mass[i] * dot(v, v) + 0.5 / start.inv_inertia[i] * dot(w, w) - start.mass[i] * dot(s.gravity, start.position(i));
+  }
+  const double balance_start = sim->energy().balance();
+  const long long half = std::llround(0.025 / d.time_step);
+  sim->advance(half);
+  const auto checkpoint = std::filesystem::temp_directory_path() / "nvs_test_departed.bin";
+  write_checkpoint(checkpoint, *sim);
+  sim->advance(half);
+  CHECK(sim->state().removed_particles == 2);
+  REQUIRE(sim->particles().size() == 10);
+  CHECK(sim->energy().removed == Approx(leaving_energy).epsilon(1e-12));
+  bool inbound_stays = false;
+  for (std::size_t i = 0; i < sim->particles().size(); ++i) inbound_stays = inbound_stays || sim->particles().id[i] == 11;
+  CHECK(inbound_stays);
+  // The budget closes with the removed energy in it: the beads on the plate have what they had
+  // plus what the plate gave them less what the contacts dissipated, to the stepping error (1.2e-3
+  // of the plate's work here; without the removed energy it would be off by 140 times that work).
+  const auto e = sim->energy();
+  INFO("balance " << e.balance() << " J at the end against " << balance_start << " J; plate work " << e.boundary_work
+                  << " J, dissipated " << e.dissipated << " J, removed " << e.removed << " J");
+  CHECK(std::abs(e.balance() - balance_start) < 1e-2 * (e.boundary_work + e.dissipated));
+
+  auto restarted = build_simulation(s, 1);
+  restore_checkpoint(checkpoint, *restarted);
+  CHECK(restarted->particles().size() <= 12);
+  restarted->advance(half);
+  auto two_threads = build_simulation(s, 2);
+  two_threads->advance(2 * half);
+  for (const Simulation* other : {restarted.get(), two_threads.get()}) {
+    REQUIRE(other->particles().size() == sim->particles().size());
+    CHECK(other->particles().x == sim->particles().x);
+    CHECK(other->particles().vz == sim->particles().vz);
+    CHECK(other->particles().id == sim->particles().id);
+    CHECK(other->state().removed_energy == sim->state().removed_energy);
+  }
+  std::filesystem::remove(checkpoint);
+}
+
+TEST_CASE("departed beads: a touching pair beyond the rim leaves only once it has parted", "[dem][plate]") {
+  // Two beads beyond the rim, pressed together and flying outwards, in zero gravity: their spring
+  // pushes them apart within a contact time; only then have they left for good.
+  Scene s;
+  s.t_end = 1.0;
+  s.gravity = {};
+  s.plate = PlateSpec{0.1, 0.1, 1, 1, 50.0, 0.5, 0.0, 0.0, false, 1e-3, "steel"};
+  s.particles = {{{0.11, 0.05, 0.01}, {0.1, 0.0, 0.0}, {}, 1e-3}, {{0.11, 0.05, 0.01 + 0.99e-3}, {0.1, 0.0, 0.0}, {}, 1e-3}};
+  DerivedParameters d;
+  auto sim = build_simulation(s, 1, &d);
+  sim->advance(2);
+  CHECK(sim->particles().size() == 2);
+  const double start = sim->energy().balance();  // with the spring's energy, counted from the first force pass
+  sim->advance(std::llround(3.0 * d.contact_time / d.time_step));
+  CHECK(sim->particles().size() == 0);
+  CHECK(sim->state().removed_particles == 2);
+  // What they carried off is what they had, less what the dashpots took while they parted.
+  INFO("removed " << sim->energy().removed << " J, dissipated " << sim->energy().dissipated << " J");
+  CHECK(sim->energy().removed + sim->energy().dissipated == Approx(start).epsilon(1e-3));
 }
 
 TEST_CASE("vibrating box: the box frame and the lab frame give the same motion", "[dem][boundaries]") {
