@@ -19,6 +19,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <iomanip>
 #include <numbers>
 #include <random>
 #include <set>
@@ -258,10 +259,10 @@ TEST_CASE("departed beads: removed beyond the plate's rim, their energy kept, re
   for (std::size_t i = 0; i < sim->particles().size(); ++i) inbound_stays = inbound_stays || sim->particles().id[i] == 11;
   CHECK(inbound_stays);
   // The budget closes with the removed energy in it: the beads on the plate have what they had
-  // plus what the plate gave them less what the contacts dissipated, to the stepping error (1.2e-3
-  // of the plate's work here; without the removed energy it would be off by 140 times that work).
+  // plus what the plate gave them less what the contacts dissipated, to the stepping error (1.4e-3
+  // of the plate's work here; without the removed energy it would be off by 207 times that work).
   const auto e = sim->energy();
-  INFO("balance " << e.balance() << " J at the end against " << balance_start << " J; plate work " << e.boundary_work
+  INFO(std::setprecision(12) << "balance " << e.balance() << " J at the end against " << balance_start << " J; plate work " << e.boundary_work
                   << " J, dissipated " << e.dissipated << " J, removed " << e.removed << " J");
   CHECK(std::abs(e.balance() - balance_start) < 1e-2 * (e.boundary_work + e.dissipated));
 
