@@ -105,30 +105,51 @@ void add_validate_commands(CLI::App& app) {
     });
   }
   {
-    struct Args { std::string scene = std::string(NVS_SCENES_DIR) + "/poured_pile.toml"; unsigned threads = 1; bool json = false; };
+    struct Args { std::string scene = std::string(NVS_SCENES_DIR) + "/poured_pile.toml"; unsigned threads = 1; int seeds = 1; bool json = false; };
     auto a = std::make_shared<Args>();
     auto* v = validate->add_subcommand("repose", "angle of repose of a pile poured with the chapter 3 parameters, against the thesis's 22.7 degrees");
     v->add_option("--scene", a->scene, "the pile's scene (default data/scenes/poured_pile.toml; data/scenes/slumped_block.toml slumps a block instead)");
     v->add_option("--threads", a->threads, "threads");
+    v->add_option("--seeds", a->seeds, "realisations: the scene's fill seed and the ones after it (the angle is their mean with its standard error)");
     v->add_flag("--json", a->json, "print one JSON object on stdout");
     v->callback([a] {
       constexpr double thesis_angle_deg = 22.7;  // thesis section 3.4
-      const auto r = validation::validate_repose(a->scene, std::max(1u, a->threads));
-      nlohmann::json j{{"angle_deg", r.angle_deg}, {"left_deg", r.left_deg}, {"right_deg", r.right_deg},
-                       {"thesis_deg", thesis_angle_deg}, {"peak_height_m", r.peak_height_m},
-                       {"left_columns", r.left_columns}, {"right_columns", r.right_columns},
-                       {"kinetic_energy_end", r.kinetic_energy_end}, {"particles", r.particles}, {"steps", r.steps},
-                       {"max_overlap_fraction", r.max_overlap_fraction}, {"wall_time_s", r.wall_time_s}, {"scene", a->scene}};
+      const auto ensemble = validation::validate_repose(a->scene, std::max(1u, a->threads), a->seeds);
+      auto run_json = [](const validation::ReposeResult& r) {
+        return nlohmann::json{{"angle_deg", r.angle_deg}, {"left_deg", r.left_deg}, {"right_deg", r.right_deg},
+                              {"peak_height_m", r.peak_height_m}, {"left_columns", r.left_columns},
+                              {"right_columns", r.right_columns}, {"kinetic_energy_end", r.kinetic_energy_end},
+                              {"particles", r.particles}, {"steps", r.steps}, {"max_overlap_fraction", r.max_overlap_fraction},
+                              {"wall_time_s", r.wall_time_s}};
+      };
+      // The top level is the first realisation's record, as with one seed, with the ensemble's
+      // mean angle in angle_deg and every realisation in `runs`.
+      const auto& r = ensemble.runs.front();
+      nlohmann::json j = run_json(r);
+      j["angle_deg"] = ensemble.mean_deg;
+      j["angle_standard_error_deg"] = ensemble.standard_error_deg;
+      j["seeds"] = a->seeds;
+      j["heaps"] = ensemble.heaps;
+      j["wall_time_s"] = ensemble.wall_time_s;
+      j["thesis_deg"] = thesis_angle_deg;
+      j["scene"] = a->scene;
+      j["runs"] = nlohmann::json::array();
+      for (const auto& run : ensemble.runs) j["runs"].push_back(run_json(run));
       std::ostringstream text;
-      if (std::isnan(r.angle_deg)) {
-        // A flank with under two columns between 20 % and 80 % of the peak height has no slope to fit.
-        text << "no heap: the surface has " << r.left_columns << " and " << r.right_columns
-             << " columns on its flanks (at least 2 each are needed); peak height " << r.peak_height_m << " m; flanks "
-             << r.left_deg << " and " << r.right_deg << " degrees; thesis " << thesis_angle_deg << "\n";
-      } else {
-        text << "angle of repose: " << r.angle_deg << " degrees (flanks " << r.left_deg << " and " << r.right_deg
-             << "), thesis " << thesis_angle_deg << "\n";
+      for (std::size_t k = 0; k < ensemble.runs.size(); ++k) {
+        const auto& run = ensemble.runs[k];
+        text << "realisation " << k + 1 << " (fill seed + " << k << "): ";
+        if (std::isnan(run.angle_deg)) {
+          // A flank with under two columns between 20 % and 80 % of the peak height has no slope to fit.
+          text << "no heap: the surface has " << run.left_columns << " and " << run.right_columns
+               << " columns on its flanks (at least 2 each are needed); peak height " << run.peak_height_m << " m\n";
+        } else {
+          text << run.angle_deg << " degrees (flanks " << run.left_deg << " and " << run.right_deg << ")\n";
+        }
       }
+      text << "angle of repose: " << ensemble.mean_deg << " degrees";
+      if (ensemble.heaps > 1) text << " +- " << ensemble.standard_error_deg << " (standard error)";
+      text << " over " << ensemble.heaps << " heap(s) of " << ensemble.runs.size() << " realisation(s); thesis " << thesis_angle_deg << "\n";
       report(a->json, j, text.str());
     });
   }

@@ -104,6 +104,40 @@ TEST_CASE("validate: JSON contracts", "[dem][cli][validation]") {
   REQUIRE(chladni.status == 0);
   const auto c = nlohmann::json::parse(chladni.out);
   for (const char* key : {"rms_error_m", "max_error_m", "mean_displacement_m", "wall_time_s"}) CHECK(c.contains(key));
+
+  // The angle of repose over two realisations of a small slumping block: the mean and standard
+  // error of the two runs' angles, each run in `runs`.
+  const std::string block = R"(name = "small slumping block"
+t_end = 0.08
+[material]
+k_n = 400.0
+[fill]
+count = 180
+diameter = 0.5e-3
+diameter_sd = 0.055e-3
+lower = [0.012, 0.0, 0.0]
+upper = [0.018, 2.1e-3, 6.5e-3]
+spacing = 0.62e-3
+jitter = 0.5
+seed = 1
+[box]
+lower = [0.0, 0.0, 0.0]
+upper = [0.03, 2.1e-3, 0.02]
+)";
+  const auto repose = box.nvs("validate repose --scene " + quoted(box.write("block.toml", block)) + " --seeds 2 --json");
+  INFO(repose.err);
+  REQUIRE(repose.status == 0);
+  const auto rj = nlohmann::json::parse(repose.out);
+  for (const char* key : {"angle_deg", "angle_standard_error_deg", "left_deg", "right_deg", "thesis_deg", "seeds", "heaps", "runs"}) {
+    CHECK(rj.contains(key));
+  }
+  REQUIRE(rj["runs"].size() == 2);
+  REQUIRE(rj["heaps"] == 2);
+  const double a0 = rj["runs"][0]["angle_deg"], a1 = rj["runs"][1]["angle_deg"];
+  CHECK(a0 != a1);
+  CHECK(rj["angle_deg"].get<double>() == Approx(0.5 * (a0 + a1)).epsilon(1e-12));
+  CHECK(rj["angle_standard_error_deg"].get<double>() == Approx(0.5 * std::abs(a0 - a1)).epsilon(1e-12));
+  CHECK(rj["left_deg"] == rj["runs"][0]["left_deg"]);
 }
 
 TEST_CASE("dem: bad scenes exit 2 naming the file, line and key", "[dem][cli][input]") {

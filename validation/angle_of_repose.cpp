@@ -1,6 +1,7 @@
 #include "validation/angle_of_repose.hpp"
 
 #include "common/error.hpp"
+#include "common/statistics.hpp"
 #include "dem_reference/scene_file.hpp"
 
 #include <gsl/gsl_fit.h>
@@ -56,10 +57,10 @@ ReposeResult heap_flank_angles(const dem::Particles& p, double x_min, double x_m
   return r;
 }
 
-ReposeResult validate_repose(const std::filesystem::path& scene_file, unsigned threads) {
+namespace {
+
+ReposeResult one_heap(const dem::Scene& scene, unsigned threads) {
   const auto t0 = std::chrono::steady_clock::now();
-  const dem::Scene scene = dem::load_scene(scene_file);
-  if (!scene.box) throw InputError(scene_file.string() + ": the angle of repose needs a [box] (the pile lies along x)");
   dem::DerivedParameters d;
   auto sim = dem::build_simulation(scene, threads, &d);
   const long long steps = std::llround(scene.t_end / d.time_step);
@@ -71,6 +72,30 @@ ReposeResult validate_repose(const std::filesystem::path& scene_file, unsigned t
   r.max_overlap_fraction = sim->state().max_overlap_fraction;
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
+}
+
+}  // namespace
+
+ReposeEnsemble validate_repose(const std::filesystem::path& scene_file, unsigned threads, int seeds) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const dem::Scene scene = dem::load_scene(scene_file);
+  if (!scene.box) throw InputError(scene_file.string() + ": the angle of repose needs a [box] (the pile lies along x)");
+  if (seeds < 1) throw InputError("--seeds = " + std::to_string(seeds) + ": must be at least 1");
+  if (seeds > 1 && !scene.fill) throw InputError(scene_file.string() + ": --seeds > 1 needs a [fill] whose seed to vary");
+  ReposeEnsemble e;
+  std::vector<double> angles;
+  for (int k = 0; k < seeds; ++k) {
+    dem::Scene realisation = scene;
+    if (realisation.fill) realisation.fill->seed += static_cast<std::uint64_t>(k);
+    e.runs.push_back(one_heap(realisation, threads));
+    if (!std::isnan(e.runs.back().angle_deg)) angles.push_back(e.runs.back().angle_deg);
+  }
+  const SampleSummary summary = summarize(angles);
+  e.heaps = static_cast<int>(angles.size());
+  e.mean_deg = angles.empty() ? std::nan("") : summary.mean;
+  e.standard_error_deg = angles.size() < 2 ? std::nan("") : summary.stderr_of_mean;
+  e.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return e;
 }
 
 }  // namespace nvs::validation
