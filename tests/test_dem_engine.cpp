@@ -226,10 +226,11 @@ TEST_CASE("flexible plate: self-weight bending equals plate_mechanics' Navier se
 }
 
 TEST_CASE("departed beads: removed beyond the plate's rim, their energy kept, restart and threads bit for bit", "[dem][plate]") {
-  // A 10 cm plate resonating at Gamma = 0.5 with nine beads resting on it, two flying out over its rim
-  // and one beyond the rim flying back in. The two leave the moment they are beyond the rim; having
-  // touched nothing, they carry off exactly the energy they started with (velocity Verlet conserves
-  // it in free flight). The one flying in lands on the plate and stays.
+  // A 10 cm plate resonating at Gamma = 0.5 with nine beads resting on it, three flying out over its
+  // rim (two within the first 5 ms, one at about 40 ms, after the checkpoint at 25 ms) and one beyond
+  // the rim flying back in. Those leaving go the moment they are beyond the rim; having touched
+  // nothing, they carry off exactly the energy they started with (velocity Verlet conserves it in free
+  // flight). The one flying in lands on the plate and stays.
   Scene s;
   s.t_end = 1.0;
   s.plate = PlateSpec{0.1, 0.1, 1, 1, 50.0, 0.5, 0.0, 0.0, false, 1e-3, "steel"};
@@ -237,12 +238,13 @@ TEST_CASE("departed beads: removed beyond the plate's rim, their energy kept, re
   s.particles.push_back({{0.098, 0.05, 3e-3}, {0.5, 0.0, 0.1}, {0.0, 20.0, 0.0}, 1e-3});
   s.particles.push_back({{0.05, 0.099, 2e-3}, {0.1, 0.4, 0.0}, {}, 1e-3});
   s.particles.push_back({{0.102, 0.05, 4e-3}, {-0.4, 0.0, 0.2}, {}, 1e-3});
+  s.particles.push_back({{0.05, 0.098, 10e-3}, {0.0, 0.05, 0.5}, {}, 1e-3});
   DerivedParameters d;
   auto sim = build_simulation(s, 1, &d);
   const Particles& start = sim->particles();
   double leaving_energy = 0.0;
   for (std::size_t i = 0; i < start.size(); ++i) {
-    if (start.id[i] != 9 && start.id[i] != 10) continue;  // the list build has reordered the beads
+    if (start.id[i] != 9 && start.id[i] != 10 && start.id[i] != 12) continue;  // the list build has reordered the beads
     const Vec3 v = start.velocity(i), w = start.angular_velocity(i);
     leaving_energy += 0.5 * start.mass[i] * dot(v, v) + 0.5 / start.inv_inertia[i] * dot(w, w) - start.mass[i] * dot(s.gravity, start.position(i));
   }
@@ -251,8 +253,9 @@ TEST_CASE("departed beads: removed beyond the plate's rim, their energy kept, re
   sim->advance(half);
   const auto checkpoint = std::filesystem::temp_directory_path() / "nvs_test_departed.bin";
   write_checkpoint(checkpoint, *sim);
-  sim->advance(half);
   CHECK(sim->state().removed_particles == 2);
+  sim->advance(half);
+  CHECK(sim->state().removed_particles == 3);
   REQUIRE(sim->particles().size() == 10);
   CHECK(sim->energy().removed == Approx(leaving_energy).epsilon(1e-12));
   bool inbound_stays = false;
@@ -260,7 +263,7 @@ TEST_CASE("departed beads: removed beyond the plate's rim, their energy kept, re
   CHECK(inbound_stays);
   // The budget closes with the removed energy in it: the beads on the plate have what they had
   // plus what the plate gave them less what the contacts dissipated, to the stepping error (1.4e-3
-  // of the plate's work here; without the removed energy it would be off by 207 times that work).
+  // of the plate's work here; without the removed energy it would be off by 382 times that work).
   const auto e = sim->energy();
   INFO(std::setprecision(12) << "balance " << e.balance() << " J at the end against " << balance_start << " J; plate work " << e.boundary_work
                   << " J, dissipated " << e.dissipated << " J, removed " << e.removed << " J");
@@ -268,7 +271,7 @@ TEST_CASE("departed beads: removed beyond the plate's rim, their energy kept, re
 
   auto restarted = build_simulation(s, 1);
   restore_checkpoint(checkpoint, *restarted);
-  CHECK(restarted->particles().size() <= 12);
+  CHECK(restarted->particles().size() == 11);  // two of the scene's 13 beads fewer
   restarted->advance(half);
   auto two_threads = build_simulation(s, 2);
   two_threads->advance(2 * half);
