@@ -4,6 +4,7 @@
 #include "dem_reference/contact_batch.hpp"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 
@@ -16,6 +17,9 @@ struct Simulation::ContactScratch {
   std::vector<std::uint32_t> wall_surface, pair_index;  // which surface; which listed pair
   std::vector<Vec3> wall_velocity;                      // of the surface at the contact
   std::vector<std::uint32_t> wall_end, pair_end;        // per particle: one past its last contact
+  // The block's own forces and torques (walls, pairs as first particle, gravity), per particle of
+  // the block: read back by finish_block while they are still in the cache.
+  std::array<Vec3, particles_per_block> force, torque;
 
   // Room in the index arrays for a batch of `particles` with at most `wall_contacts` and
   // `pair_contacts` contacts (the lanes are reserved by their batches).
@@ -82,6 +86,8 @@ void Simulation::size_particle_arrays() {
   relative_speed_.resize(n);
   reaction_force_.assign(n, Vec3{});
   reaction_torque_.assign(n, Vec3{});
+  shared_force_.assign(blocks * particles_per_block, Vec3{});
+  shared_torque_.assign(blocks * particles_per_block, Vec3{});
   wall_active_.assign(n, 0);
   wall_candidates_.assign(n, 0);
   scan_x_ = p.x;
@@ -95,6 +101,7 @@ void Simulation::size_particle_arrays() {
     bounds.displacements.add(t.displacements);
     bounds.speed_bound = std::max(bounds.speed_bound, t.speed_bound);
     bounds.relative_speed_bound = std::max(bounds.relative_speed_bound, t.relative_speed_bound);
+    bounds.spin_bound = std::max(bounds.spin_bound, t.spin_bound);
   }
   tallies_.assign(blocks, bounds);
 }
@@ -106,8 +113,10 @@ bool Simulation::find_departed(std::vector<std::uint8_t>& departed) const {
   departed.assign(p.size(), 0);
   bool any = false;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const bool away = (p.x[i] < 0.0 && p.vx[i] <= 0.0) || (p.x[i] > plate.Lx && p.vx[i] >= 0.0) ||
-                      (p.y[i] < 0.0 && p.vy[i] <= 0.0) || (p.y[i] > plate.Ly && p.vy[i] >= 0.0);
+    const Placement& x = placement_[i];
+    const Vec3& v = motion_[i].v_half;
+    const bool away = (x.x < 0.0 && v.x <= 0.0) || (x.x > plate.Lx && v.x >= 0.0) || (x.y < 0.0 && v.y <= 0.0) ||
+                      (x.y > plate.Ly && v.y >= 0.0);
     if (!away || wall_active_[i] != 0) continue;
     bool touching = false;
     if (settings_.particle_contacts) {
@@ -137,6 +146,7 @@ void Simulation::account_departed(const std::vector<std::uint8_t>& departed) {
 }
 
 void Simulation::remove_departed(const std::vector<std::uint8_t>& departed) {
+  sync_particles();
   account_departed(departed);
   std::vector<std::uint32_t> order;
   for (std::size_t i = 0; i < departed.size(); ++i) {
@@ -211,6 +221,7 @@ double Simulation::next_skin() const {
 }
 
 void Simulation::rebuild_neighbours(const std::vector<std::uint8_t>* departed) {
+  sync_particles();
   Particles& p = state_.particles;
   const double skin = next_skin();
   // Reorder by cell (cells of the largest skin, whatever this list's): the history moves with the
@@ -381,6 +392,7 @@ void Simulation::forces_on_block(std::size_t block, double spring_dt, ContactScr
   tally.displacements = tallies_[block].displacements;
   tally.speed_bound = tallies_[block].speed_bound;
   tally.relative_speed_bound = tallies_[block].relative_speed_bound;
+  tally.spin_bound = tallies_[block].spin_bound;
   tally.velocity_sum = tallies_[block].velocity_sum;
   tallies_[block] = tally;
 }
@@ -410,15 +422,21 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
   std::size_t walls_found = 0, pairs_found = 0;
 
   // A contact can act in this step only if its gap is below half a step's approach, 0.5 dt |v_n|
-  // (contact_window), and |v_n| is at most the L1 norm of the relative velocity: a wall's gap must
-  // be below 0.5 dt (|v|_1 + |v_wall|_1), a pair's below 0.5 dt |v_i - v_j|_1, which is tested after
-  // the cheaper bounds dt min(speed_bound_, relative_speed_bound_) (no particle is faster than
-  // speed_bound_ in the L1 norm, nor than relative_speed_bound_ relative to the reference velocity)
-  // and 0.5 dt (u_i + u_j) (u = relative_speed_). The bounds only spare work: with the same margins
-  // as the own-reach test and more, a pair they leave out would fail that test too, so they never
-  // change a force (nor does the reference velocity, which a restart starts afresh).
+  // (contact_window), v_n the relative velocity along the normal (the spins add nothing along it):
+  // each wall, the plate and each pair is tested with its own v_n, plus a margin far above the
+  // rounding of the v_n the window computes, so a contact left out would have had no force. A
+  // pair is tested after the cheaper bounds |v_n| <= |v_i - v_j|_1 <= dt min(speed_bound_,
+  // relative_speed_bound_) (no particle is faster than speed_bound_ in the L1 norm, nor than
+  // relative_speed_bound_ relative to the reference velocity) and <= 0.5 dt (u_i + u_j)
+  // (u = relative_speed_). The bounds only spare work: with the same margins as the own-reach test
+  // and more, a pair they leave out would fail that test too, so they never change a force (nor
+  // does the reference velocity, which a restart starts afresh). In the flying Faraday bed most
+  // particles lie a fraction of a micrometre from a side wall or a neighbour, moving along it:
+  // the L1 norm let them all into the contact law, v_n does not (flight 1.15 to 1.27 times faster,
+  // docs/dem.md).
   constexpr double reach_margin = 1.0 + 1e-12;  // for the rounding of the window's own v_n
   constexpr double bound_margin = 1.0 + 1e-9;   // for the rounding of the bounds against |v_i - v_j|_1
+  constexpr double rounding_share = 1e-10;      // of a speed or squared length: far above its rounding
   const double pair_reach = spring_dt * bound_margin * std::min(speed_bound_, relative_speed_bound_);
   const double* const relative_speed = relative_speed_.data();
   const std::uint32_t all_walls = walls_.empty() ? 0u : ~0u >> (32 - walls_.size());
@@ -429,6 +447,14 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
     const double ri = pi.r;
     const double own_speed = std::abs(ki.v_step.x) + std::abs(ki.v_step.y) + std::abs(ki.v_step.z);
     const double own_relative_speed = relative_speed[i];
+    const double own_spin = ri * (std::abs(ki.w_step.x) + std::abs(ki.w_step.y) + std::abs(ki.w_step.z));
+    // A surface's contact acts only within half a step's approach along its normal: there the
+    // spin adds nothing to v_n, only rounding (bounded with a wide margin).
+    auto surface_out_of_reach = [&](double overlap, const Vec3& inward, const Vec3& surface_velocity, double surface_speed) {
+      const double normal_speed = std::abs(dot(ki.v_step - surface_velocity, inward)) +
+                                  rounding_share * (own_speed + surface_speed + own_spin);
+      return overlap <= -0.5 * spring_dt * normal_speed * reach_margin;
+    };
     std::uint32_t touching = wall_active[i];
     auto untouch = [&](std::size_t w) {
       const std::uint32_t bit = 1u << w;
@@ -458,7 +484,7 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
       const SurfaceNow& wall = walls_now_[w];
       const double overlap = ri - dot(xi - wall.point, wall.inward);
       if (overlap > -wall_scan_gap_) near |= 1u << w;
-      if (overlap <= -0.5 * spring_dt * (own_speed + wall.speed_bound) * reach_margin) {
+      if (surface_out_of_reach(overlap, wall.inward, wall.velocity, wall.speed_bound)) {
         untouch(w);
       } else {
         add_surface(w, wall.inward, overlap, wall.velocity);
@@ -476,7 +502,13 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
         const SurfacePoint sp = plate_->at(xi.x, xi.y, t);
         const double cos_theta = 1.0 / std::sqrt(1.0 + sp.slope_x * sp.slope_x + sp.slope_y * sp.slope_y);
         const Vec3 inward{-sp.slope_x * cos_theta, -sp.slope_y * cos_theta, cos_theta};
-        add_surface(walls_.size(), inward, ri - (xi.z - sp.height) * cos_theta, {0.0, 0.0, sp.vertical_velocity});
+        const double overlap = ri - (xi.z - sp.height) * cos_theta;
+        const Vec3 surface_velocity{0.0, 0.0, sp.vertical_velocity};
+        if (surface_out_of_reach(overlap, inward, surface_velocity, std::abs(sp.vertical_velocity))) {
+          untouch(walls_.size());
+        } else {
+          add_surface(walls_.size(), inward, overlap, surface_velocity);
+        }
       }
     }
     wall_active[i] = touching;
@@ -509,13 +541,16 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
             out_of_reach();
             continue;
           }
-          // The pair's own reach, from its relative velocity: |v_n| <= |v_i - v_j|_1. A bed in
-          // flight has most pairs a fraction of a micrometre apart but hardly approaching
-          // (measured in the Faraday box: 0.86 pairs per particle within the first reach, 0.02
-          // touching).
+          // The pair's own reach along its normal: it acts only if d - R < dt/2 |v_n|, with
+          // v_n = (v_i - v_j) . (x_j - x_i) / d (the spins add nothing along the normal, only
+          // rounding); times d + R <= 2 d that is d^2 - R^2 < dt |(v_i - v_j) . (x_j - x_i)|, no
+          // square root needed. A bed in flight has most pairs a fraction of a micrometre apart
+          // but hardly approaching (measured in the Faraday box: 0.86 pairs per particle within
+          // the first reach, 0.02 touching).
           const Vec3 dv = ki.v_step - kj.v_step;
-          const double own_reach = rsum + 0.5 * spring_dt * (std::abs(dv.x) + std::abs(dv.y) + std::abs(dv.z));
-          if (dist2 >= own_reach * own_reach * reach_margin) {
+          const double dv_l1 = std::abs(dv.x) + std::abs(dv.y) + std::abs(dv.z);
+          const double approach = std::abs(dv.x * dx + dv.y * dy + dv.z * dz) + rounding_share * reach * (dv_l1 + 2.0 * spin_bound_);
+          if (dist2 - rsum * rsum >= spring_dt * approach * bound_margin + rounding_share * rsum * rsum) {
             out_of_reach();
             continue;
           }
@@ -551,7 +586,7 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
   tally.stored += on_walls.stored_energy + on_pairs.stored_energy;
   tally.max_overlap = std::max({tally.max_overlap, on_walls.max_overlap_fraction, on_pairs.max_overlap_fraction});
   tally.contacts += on_walls.contacts + on_pairs.contacts;
-  const Vec3 g = effective_gravity(t);
+  const Vec3 g = gravity_now_;
   const Vec3 frame_force_per_mass = g - settings_.gravity;
   double boundary_work = 0.0;
   std::size_t wall_k = 0, pair_k = 0;
@@ -592,24 +627,26 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
       if (gathers_reactions_[j]) {
         pair_force_[q] = {force, arm};
       } else {
+        // Fused, as in the gather (finish_block): both ways round alike whatever the compiler
+        // contracts, so the sum is the same on any number of threads.
         reaction_force_[j] -= force;
-        reaction_torque_[j] += placement[j].r * arm;
+        reaction_torque_[j] = mul_add(placement[j].r, arm, reaction_torque_[j]);
       }
     }
-    p.fx[i] = f.x; p.fy[i] = f.y; p.fz[i] = f.z;
-    p.tx[i] = torque.x; p.ty[i] = torque.y; p.tz[i] = torque.z;
+    scratch.force[i % particles_per_block] = f;
+    scratch.torque[i % particles_per_block] = torque;
   }
   tally.boundary_work += spring_dt * boundary_work;
 }
 
-void Simulation::finish_block(std::size_t block, bool drift_next) {
+void Simulation::finish_block(std::size_t block, bool drift_next, const Vec3* own_force, const Vec3* own_torque) {
   Particles& p = state_.particles;
   const NeighbourList& nl = state_.neighbours;
   const double half_dt = 0.5 * settings_.time_step;
   const bool kick = half_dt > 0.0 && state_.forces_ready;
   DriftTally drifted;
   for (std::size_t j = block * particles_per_block; j < block_end(block); ++j) {
-    Vec3 f{p.fx[j], p.fy[j], p.fz[j]}, t{p.tx[j], p.ty[j], p.tz[j]};
+    Vec3 f = own_force[j % particles_per_block], t = own_torque[j % particles_per_block];
     if (settings_.particle_contacts) {
       // The reactions of the pairs in which j is second, summed in increasing order of the first
       // particle, then j's own forces.
@@ -621,7 +658,7 @@ void Simulation::finish_block(std::size_t block, bool drift_next) {
           if (!pair_active_[q]) continue;
           const PairForce& pf = pair_force_[q];
           rf -= pf.force;
-          rt += rj * pf.arm;
+          rt = mul_add(rj, pf.arm, rt);
         }
       } else {
         rf = reaction_force_[j];
@@ -630,10 +667,8 @@ void Simulation::finish_block(std::size_t block, bool drift_next) {
       }
       f = rf + f;
       t = rt + t;
-      p.fx[j] = f.x; p.fy[j] = f.y; p.fz[j] = f.z;
-      p.tx[j] = t.x; p.ty[j] = t.y; p.tz[j] = t.z;
     }
-    Vec3 v{p.vx[j], p.vy[j], p.vz[j]}, w{p.wx[j], p.wy[j], p.wz[j]};
+    Vec3 v = motion_[j].v_half, w = motion_[j].w_half;
     if (kick) {
       const double a = half_dt * p.inv_mass[j], b = half_dt * p.inv_inertia[j];
       v = mul_add(a, f, v);
@@ -641,8 +676,12 @@ void Simulation::finish_block(std::size_t block, bool drift_next) {
     }
     // In the same loop, while the particle is in registers.
     if (drift_next) {
-      kick_drift(j, f, t, v, w, drifted);
+      const Placement& x = placement_[j];
+      kick_drift(j, f, t, {x.x, x.y, x.z}, v, w, drifted);
     } else {
+      // The step's forces are kept for the first kick of the next call to advance.
+      p.fx[j] = f.x; p.fy[j] = f.y; p.fz[j] = f.z;
+      p.tx[j] = t.x; p.ty[j] = t.y; p.tz[j] = t.z;
       p.vx[j] = v.x; p.vy[j] = v.y; p.vz[j] = v.z;
       p.wx[j] = w.x; p.wy[j] = w.y; p.wz[j] = w.z;
     }
@@ -653,18 +692,15 @@ void Simulation::finish_block(std::size_t block, bool drift_next) {
 // Inlined into finish_block and kick_drift_block: once per particle and step. The particle's
 // values are passed in and stored once: through the arrays themselves the compiler must reload
 // each after every store (they might overlap).
-[[gnu::always_inline]] inline void Simulation::kick_drift(std::size_t i, const Vec3& f, const Vec3& t, Vec3 v, Vec3 w,
-                                                          DriftTally& drifted) {
+[[gnu::always_inline]] inline void Simulation::kick_drift(std::size_t i, const Vec3& f, const Vec3& t, const Vec3& x_now,
+                                                          Vec3 v, Vec3 w, DriftTally& drifted) {
   Particles& p = state_.particles;
   const double dt = settings_.time_step, half_dt = 0.5 * dt;
   const double a = half_dt * p.inv_mass[i], b = half_dt * p.inv_inertia[i];
   v = mul_add(a, f, v);
   w = mul_add(b, t, w);
-  const Vec3 x = mul_add(dt, v, {p.x[i], p.y[i], p.z[i]});
+  const Vec3 x = mul_add(dt, v, x_now);
   const Vec3 v_step = mul_add(a, f, v), w_step = mul_add(b, t, w);
-  p.x[i] = x.x; p.y[i] = x.y; p.z[i] = x.z;
-  p.vx[i] = v.x; p.vy[i] = v.y; p.vz[i] = v.z;
-  p.wx[i] = w.x; p.wy[i] = w.y; p.wz[i] = w.z;
   placement_[i] = {x.x, x.y, x.z, p.radius[i]};
   motion_[i] = {v_step, w_step, v, w};
   const Vec3 u = v_step - reference_velocity_;
@@ -672,6 +708,7 @@ void Simulation::finish_block(std::size_t block, bool drift_next) {
   relative_speed_[i] = relative_speed;
   drifted.speed_bound = std::max(drifted.speed_bound, std::abs(v_step.x) + std::abs(v_step.y) + std::abs(v_step.z));
   drifted.relative_speed_bound = std::max(drifted.relative_speed_bound, relative_speed);
+  drifted.spin_bound = std::max(drifted.spin_bound, p.radius[i] * (std::abs(w_step.x) + std::abs(w_step.y) + std::abs(w_step.z)));
   drifted.velocity_sum += v_step;
   drifted.displacements.add(x - Vec3{state_.reference_x[i], state_.reference_y[i], state_.reference_z[i]});
   const Vec3 m = x - Vec3{scan_x_[i], scan_y_[i], scan_z_[i]};
@@ -698,6 +735,7 @@ void Simulation::record_drift(std::size_t block, const DriftTally& drifted) {
   tallies_[block].displacements = drifted.displacements;
   tallies_[block].speed_bound = drifted.speed_bound;
   tallies_[block].relative_speed_bound = drifted.relative_speed_bound;
+  tallies_[block].spin_bound = drifted.spin_bound;
   tallies_[block].velocity_sum = drifted.velocity_sum;
 }
 
@@ -705,7 +743,8 @@ void Simulation::kick_drift_block(std::size_t block) {
   const Particles& p = state_.particles;
   DriftTally drifted;
   for (std::size_t i = block * particles_per_block; i < block_end(block); ++i) {
-    kick_drift(i, {p.fx[i], p.fy[i], p.fz[i]}, {p.tx[i], p.ty[i], p.tz[i]}, p.velocity(i), p.angular_velocity(i), drifted);
+    kick_drift(i, {p.fx[i], p.fy[i], p.fz[i]}, {p.tx[i], p.ty[i], p.tz[i]}, p.position(i), p.velocity(i), p.angular_velocity(i),
+               drifted);
   }
   record_drift(block, drifted);
 }
@@ -725,9 +764,11 @@ void Simulation::choose_wall_scan(double spring_dt) {
   if (!scan_walls_) return;
   wall_scan_gap_ = 2.0 * skin + reach;
   if (settings_.particle_contacts) {
-    scan_x_ = state_.particles.x;
-    scan_y_ = state_.particles.y;
-    scan_z_ = state_.particles.z;
+    for (std::size_t i = 0; i < placement_.size(); ++i) {
+      scan_x_[i] = placement_[i].x;
+      scan_y_[i] = placement_[i].y;
+      scan_z_[i] = placement_[i].z;
+    }
   }
   wall_scan_point_.clear();
   for (const SurfaceNow& w : walls_now_) wall_scan_point_.push_back(w.point);
@@ -744,6 +785,7 @@ void Simulation::choose_reference_velocity() {
 
 void Simulation::compute_forces(double spring_dt, bool drift_next) {
   const double t = state_.time;
+  gravity_now_ = effective_gravity(t);
   walls_now_.clear();
   for (const PlaneWall& w : walls_) {
     const bool fixed = settings_.frame_motion.has_value();
@@ -751,11 +793,12 @@ void Simulation::compute_forces(double spring_dt, bool drift_next) {
     walls_now_.push_back({fixed ? w.point : w.point + w.motion.displacement(t), w.normal, v,
                           std::abs(v.x) + std::abs(v.y) + std::abs(v.z)});
   }
-  speed_bound_ = relative_speed_bound_ = 0.0;
+  speed_bound_ = relative_speed_bound_ = spin_bound_ = 0.0;
   double max_move2 = 0.0;
   for (const auto& tally : tallies_) {
     speed_bound_ = std::max(speed_bound_, tally.speed_bound);
     relative_speed_bound_ = std::max(relative_speed_bound_, tally.relative_speed_bound);
+    spin_bound_ = std::max(spin_bound_, tally.spin_bound);
     max_move2 = std::max(max_move2, tally.max_move2);
   }
   largest_move_ = std::sqrt(max_move2);
@@ -764,14 +807,22 @@ void Simulation::compute_forces(double spring_dt, bool drift_next) {
   bool any_shared = false;
   for_each_block(
       [&](std::size_t b, std::size_t thread) {
-        forces_on_block(b, spring_dt, *scratch_[thread]);
-        if (!block_shared_[b]) finish_block(b, drift_next);
+        ContactScratch& scratch = *scratch_[thread];
+        forces_on_block(b, spring_dt, scratch);
+        if (!block_shared_[b]) {
+          finish_block(b, drift_next, scratch.force.data(), scratch.torque.data());
+        } else {
+          std::copy(scratch.force.begin(), scratch.force.end(), shared_force_.begin() + static_cast<std::ptrdiff_t>(b * particles_per_block));
+          std::copy(scratch.torque.begin(), scratch.torque.end(), shared_torque_.begin() + static_cast<std::ptrdiff_t>(b * particles_per_block));
+        }
       },
       true);
   for (const std::uint8_t shared : block_shared_) any_shared = any_shared || shared;
   if (any_shared) {
     for_each_block([&](std::size_t b) {
-      if (block_shared_[b]) finish_block(b, drift_next);
+      if (block_shared_[b]) {
+        finish_block(b, drift_next, shared_force_.data() + b * particles_per_block, shared_torque_.data() + b * particles_per_block);
+      }
     });
   }
   double max_overlap = 0.0, stored = 0.0;
@@ -798,6 +849,7 @@ void Simulation::advance(long long steps) {
       for (std::size_t i = b * particles_per_block; i < block_end(b); ++i) {
         tallies_[b].speed_bound = std::max(tallies_[b].speed_bound, std::abs(p.vx[i]) + std::abs(p.vy[i]) + std::abs(p.vz[i]));
         tallies_[b].relative_speed_bound = std::max(tallies_[b].relative_speed_bound, relative_speed_[i]);
+        tallies_[b].spin_bound = std::max(tallies_[b].spin_bound, p.radius[i] * (std::abs(p.wx[i]) + std::abs(p.wy[i]) + std::abs(p.wz[i])));
       }
     }
     compute_forces(0.0, false);
@@ -808,6 +860,7 @@ void Simulation::advance(long long steps) {
   // is at a whole step.
   choose_reference_velocity();
   for_each_block([&](std::size_t b) { kick_drift_block(b); });
+  particles_behind_ = true;
   for (long long k = 0; k < steps; ++k) {
     ++state_.steps;
     state_.time = static_cast<double>(state_.steps) * settings_.time_step;
@@ -821,8 +874,30 @@ void Simulation::advance(long long steps) {
       rebuild_neighbours();
     }
     compute_forces(settings_.time_step, k + 1 < steps);
+    particles_behind_ = true;
     if (team_->size() > 1 && ++steps_since_split_ >= rebalance_steps) rebalance();
   }
+  // The last step's kick wrote the velocities at the whole step; only the positions are behind.
+  Particles& p = state_.particles;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.x[i] = placement_[i].x;
+    p.y[i] = placement_[i].y;
+    p.z[i] = placement_[i].z;
+  }
+  particles_behind_ = false;
+}
+
+void Simulation::sync_particles() {
+  if (!particles_behind_) return;
+  Particles& p = state_.particles;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Placement& x = placement_[i];
+    const Motion& m = motion_[i];
+    p.x[i] = x.x; p.y[i] = x.y; p.z[i] = x.z;
+    p.vx[i] = m.v_half.x; p.vy[i] = m.v_half.y; p.vz[i] = m.v_half.z;
+    p.wx[i] = m.w_half.x; p.wy[i] = m.w_half.y; p.wz[i] = m.w_half.z;
+  }
+  particles_behind_ = false;
 }
 
 EnergyBudget Simulation::energy() const {

@@ -127,6 +127,7 @@ class Simulation {
     DisplacementBox displacements;      // of the block's particles since the list build
     double speed_bound = 0.0;  // largest |vx| + |vy| + |vz| of the block's predicted velocities
     double relative_speed_bound = 0.0;  // largest |v - reference_velocity_|_1 of the same
+    double spin_bound = 0.0;            // largest R |w|_1 of the block's predicted angular velocities
     Vec3 velocity_sum;                  // of the same
     long long contacts = 0;
   };
@@ -136,15 +137,16 @@ class Simulation {
   struct ContactScratch;
   void forces_on_block(std::size_t block, double spring_dt, ContactScratch& scratch);
   void forces_on_particles(std::size_t first, std::size_t last, double spring_dt, ContactScratch& scratch, BlockTally& tally);
-  void finish_block(std::size_t block, bool drift_next);
+  // `own_force` and `own_torque` hold the block's forces from forces_on_block, by place in the block.
+  void finish_block(std::size_t block, bool drift_next, const Vec3* own_force, const Vec3* own_torque);
   void kick_drift_block(std::size_t block);
   // The first kick and the drift of one particle, and what the drift tells of the next step.
   struct DriftTally {
-    double max_move2 = 0.0, speed_bound = 0.0, relative_speed_bound = 0.0;
+    double max_move2 = 0.0, speed_bound = 0.0, relative_speed_bound = 0.0, spin_bound = 0.0;
     DisplacementBox displacements;
     Vec3 velocity_sum;
   };
-  void kick_drift(std::size_t i, const Vec3& f, const Vec3& t, Vec3 v, Vec3 w, DriftTally& drifted);
+  void kick_drift(std::size_t i, const Vec3& f, const Vec3& t, const Vec3& x, Vec3 v, Vec3 w, DriftTally& drifted);
   void record_drift(std::size_t block, const DriftTally& drifted);
   void mark_shared_blocks();
   // Reorders the particles by cell and builds the list; `departed` (if given) flags particles to
@@ -210,8 +212,10 @@ class Simulation {
 
   std::vector<PlaneWall> walls_;
   std::vector<SurfaceNow> walls_now_;
+  Vec3 gravity_now_;  // effective_gravity at the current step
   double plate_secant_ = 1.0;  // bound on 1 / cos(theta) of the plate's normal
   double speed_bound_ = 0.0;
+  double spin_bound_ = 0.0;  // the largest R |w|_1 at this step: bounds the rounding of a contact's v_n
   // A pair approaches at most at |v_i - v_j|_1 <= |v_i - V|_1 + |v_j - V|_1 for any common V. With V
   // the particles' mean velocity at the previous step, the bound stays small when the bed moves as
   // one (in flight, the Faraday box's whole bed), where |v|_1 alone does not.
@@ -257,6 +261,11 @@ class Simulation {
   static void permute_packed(aligned_vector<T>& values, const std::vector<std::uint32_t>& order);
   aligned_vector<Placement> placement_;
   aligned_vector<Motion> motion_;
+  // Between the steps of a call to advance the packed records hold the positions and half-step
+  // velocities, and Particles' x, v and w are left behind (two streams fewer of each in the
+  // per-particle loops); sync_particles brings them up to date where they are read.
+  bool particles_behind_ = false;
+  void sync_particles();
   // Each listed pair's force on its first particle and n x F_t (the torque per radius), read back by
   // the second particle's gather.
   struct PairForce {
@@ -271,6 +280,8 @@ class Simulation {
   // of the first; a particle whose first partner is another thread's instead gathers pair_force_
   // in the same order after the wait, so the sums are the same bit for bit on any number of threads.
   aligned_vector<Vec3> reaction_force_, reaction_torque_;
+  // The own forces of the blocks that wait for another thread's reactions (block_shared_).
+  aligned_vector<Vec3> shared_force_, shared_torque_;
   std::vector<std::uint8_t> gathers_reactions_;  // per particle: a first partner in an earlier thread's run
   std::vector<std::uint8_t> block_shared_;       // per block: holds such a particle
   std::unique_ptr<WorkerTeam> team_;
