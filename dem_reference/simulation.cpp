@@ -437,10 +437,21 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
   constexpr double reach_margin = 1.0 + 1e-12;  // for the rounding of the window's own v_n
   constexpr double bound_margin = 1.0 + 1e-9;   // for the rounding of the bounds against |v_i - v_j|_1
   constexpr double rounding_share = 1e-10;      // of a speed or squared length: far above its rounding
+  constexpr std::size_t wall_prefetch_distance = 8;
   const double pair_reach = spring_dt * bound_margin * std::min(speed_bound_, relative_speed_bound_);
   const double* const relative_speed = relative_speed_.data();
   const std::uint32_t all_walls = walls_.empty() ? 0u : ~0u >> (32 - walls_.size());
+  // The wall springs of a particle a few places ahead are fetched early: the touching ones are
+  // scattered (one particle in three, 144 bytes apart), so the hardware does not stream them, and
+  // their load drew a tenth of the pressed bed's samples (perf; 1.03 times faster with it).
+  const std::size_t prefetch_end = state_.particles.size();
   for (std::size_t i = first; i < last; ++i) {
+    if (i + wall_prefetch_distance < prefetch_end) {
+      const std::size_t ahead = i + wall_prefetch_distance;
+      for (std::uint32_t bits = wall_active[ahead]; bits != 0; bits &= bits - 1) {
+        __builtin_prefetch(&wall_stretch[ahead * s + static_cast<std::size_t>(std::countr_zero(bits))]);
+      }
+    }
     const Placement& pi = placement[i];
     const Motion& ki = motion[i];
     const Vec3 xi{pi.x, pi.y, pi.z};
