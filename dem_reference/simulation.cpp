@@ -539,6 +539,7 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
           }
         };
         const Motion& kj = motion[j];
+        const Vec3 dv = ki.v_step - kj.v_step;
         // A touching pair acts (every reach below is at least rsum); one that does not touch
         // acts only if it can close within half a step. In the pressed bed two listed pairs in
         // three touch, and skip the tests.
@@ -558,7 +559,6 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
           // square root needed. A bed in flight has most pairs a fraction of a micrometre apart
           // but hardly approaching (measured in the Faraday box: 0.86 pairs per particle within
           // the first reach, 0.02 touching).
-          const Vec3 dv = ki.v_step - kj.v_step;
           const double dv_l1 = std::abs(dv.x) + std::abs(dv.y) + std::abs(dv.z);
           const double approach = std::abs(dv.x * dx + dv.y * dy + dv.z * dz) + rounding_share * reach * (dv_l1 + 2.0 * spin_bound_);
           if (dist2 - rsum * rsum >= spring_dt * approach * bound_margin + rounding_share * rsum * rsum) {
@@ -566,7 +566,6 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
             continue;
           }
         }
-        const Vec3 dv = ki.v_step - kj.v_step;
         ContactLane& c = pair_lanes[pairs_found / lane_count];
         const std::size_t k = pairs_found % lane_count;
         const double distance = std::sqrt(dist2);
@@ -889,22 +888,17 @@ void Simulation::advance(long long steps) {
     if (team_->size() > 1 && ++steps_since_split_ >= rebalance_steps) rebalance();
   }
   // The last step's kick wrote the velocities at the whole step; only the positions are behind.
-  Particles& p = state_.particles;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    p.x[i] = placement_[i].x;
-    p.y[i] = placement_[i].y;
-    p.z[i] = placement_[i].z;
-  }
-  particles_behind_ = false;
+  sync_particles(false);
 }
 
-void Simulation::sync_particles() {
+void Simulation::sync_particles(bool velocities) {
   if (!particles_behind_) return;
   Particles& p = state_.particles;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const Placement& x = placement_[i];
-    const Motion& m = motion_[i];
     p.x[i] = x.x; p.y[i] = x.y; p.z[i] = x.z;
+    if (!velocities) continue;
+    const Motion& m = motion_[i];
     p.vx[i] = m.v_half.x; p.vy[i] = m.v_half.y; p.vz[i] = m.v_half.z;
     p.wx[i] = m.w_half.x; p.wy[i] = m.w_half.y; p.wz[i] = m.w_half.z;
   }

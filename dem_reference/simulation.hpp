@@ -263,9 +263,10 @@ class Simulation {
   aligned_vector<Motion> motion_;
   // Between the steps of a call to advance the packed records hold the positions and half-step
   // velocities, and Particles' x, v and w are left behind (two streams fewer of each in the
-  // per-particle loops); sync_particles brings them up to date where they are read.
+  // per-particle loops); sync_particles brings them up to date where they are read (the
+  // velocities too unless the caller has written them).
   bool particles_behind_ = false;
-  void sync_particles();
+  void sync_particles(bool velocities = true);
   // Each listed pair's force on its first particle and n x F_t (the torque per radius), read back by
   // the second particle's gather.
   struct PairForce {
