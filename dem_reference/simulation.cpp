@@ -679,15 +679,15 @@ void Simulation::finish_block(std::size_t block, bool drift_next, const Vec3* ow
       t = rt + t;
     }
     Vec3 v = motion_[j].v_half, w = motion_[j].w_half;
+    const double a = half_dt * p.inv_mass[j], b = half_dt * p.inv_inertia[j];
     if (kick) {
-      const double a = half_dt * p.inv_mass[j], b = half_dt * p.inv_inertia[j];
       v = mul_add(a, f, v);
       w = mul_add(b, t, w);
     }
     // In the same loop, while the particle is in registers.
     if (drift_next) {
       const Placement& x = placement_[j];
-      kick_drift(j, f, t, {x.x, x.y, x.z}, v, w, drifted);
+      kick_drift(j, a, b, f, t, {x.x, x.y, x.z}, v, w, drifted);
     } else {
       // The step's forces are kept for the first kick of the next call to advance.
       p.fx[j] = f.x; p.fy[j] = f.y; p.fz[j] = f.z;
@@ -702,11 +702,10 @@ void Simulation::finish_block(std::size_t block, bool drift_next, const Vec3* ow
 // Inlined into finish_block and kick_drift_block: once per particle and step. The particle's
 // values are passed in and stored once: through the arrays themselves the compiler must reload
 // each after every store (they might overlap).
-[[gnu::always_inline]] inline void Simulation::kick_drift(std::size_t i, const Vec3& f, const Vec3& t, const Vec3& x_now,
-                                                          Vec3 v, Vec3 w, DriftTally& drifted) {
-  Particles& p = state_.particles;
-  const double dt = settings_.time_step, half_dt = 0.5 * dt;
-  const double a = half_dt * p.inv_mass[i], b = half_dt * p.inv_inertia[i];
+[[gnu::always_inline]] inline void Simulation::kick_drift(std::size_t i, double a, double b, const Vec3& f, const Vec3& t,
+                                                          const Vec3& x_now, Vec3 v, Vec3 w, DriftTally& drifted) {
+  const Particles& p = state_.particles;
+  const double dt = settings_.time_step;
   v = mul_add(a, f, v);
   w = mul_add(b, t, w);
   const Vec3 x = mul_add(dt, v, x_now);
@@ -751,10 +750,11 @@ void Simulation::record_drift(std::size_t block, const DriftTally& drifted) {
 
 void Simulation::kick_drift_block(std::size_t block) {
   const Particles& p = state_.particles;
+  const double half_dt = 0.5 * settings_.time_step;
   DriftTally drifted;
   for (std::size_t i = block * particles_per_block; i < block_end(block); ++i) {
-    kick_drift(i, {p.fx[i], p.fy[i], p.fz[i]}, {p.tx[i], p.ty[i], p.tz[i]}, p.position(i), p.velocity(i), p.angular_velocity(i),
-               drifted);
+    kick_drift(i, half_dt * p.inv_mass[i], half_dt * p.inv_inertia[i], {p.fx[i], p.fy[i], p.fz[i]}, {p.tx[i], p.ty[i], p.tz[i]},
+               p.position(i), p.velocity(i), p.angular_velocity(i), drifted);
   }
   record_drift(block, drifted);
 }

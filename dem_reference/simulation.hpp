@@ -140,13 +140,14 @@ class Simulation {
   // `own_force` and `own_torque` hold the block's forces from forces_on_block, by place in the block.
   void finish_block(std::size_t block, bool drift_next, const Vec3* own_force, const Vec3* own_torque);
   void kick_drift_block(std::size_t block);
-  // The first kick and the drift of one particle, and what the drift tells of the next step.
+  // The first kick and the drift of one particle, and what the drift tells of the next step; a and
+  // b are dt/2 over its mass and its moment of inertia.
   struct DriftTally {
     double max_move2 = 0.0, speed_bound = 0.0, relative_speed_bound = 0.0, spin_bound = 0.0;
     DisplacementBox displacements;
     Vec3 velocity_sum;
   };
-  void kick_drift(std::size_t i, const Vec3& f, const Vec3& t, const Vec3& x, Vec3 v, Vec3 w, DriftTally& drifted);
+  void kick_drift(std::size_t i, double a, double b, const Vec3& f, const Vec3& t, const Vec3& x, Vec3 v, Vec3 w, DriftTally& drifted);
   void record_drift(std::size_t block, const DriftTally& drifted);
   void mark_shared_blocks();
   // Reorders the particles by cell and builds the list; `departed` (if given) flags particles to
