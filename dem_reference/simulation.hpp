@@ -292,7 +292,8 @@ class Simulation {
 
 // Number of particles per block of the force loop (fixed: it sets the summation order), and per
 // batch of contacts evaluated together within a block (its contacts stay in the first-level cache;
-// the batch sets no sum's order, so it does not change a trajectory).
+// the batch sets the order of the energy tallies' sums, not of any force's, so it does not change a
+// trajectory).
 inline constexpr std::size_t particles_per_block = 64;
 inline constexpr std::size_t particles_per_batch = 32;
 
