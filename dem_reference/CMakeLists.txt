@@ -12,4 +12,12 @@ if(NOT NVS_PORTABLE)
 endif()
 # GCC 12's <experimental/simd> sqrt passes an unset masked-off operand to the AVX-512 intrinsic and
 # warns about its own header at every instantiation; the value is never read.
-set_source_files_properties(simulation.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+# GCC's basic-block (SLP) vectoriser packs the force loop's and the drift's Vec3 arithmetic into
+# vectors two and three wide, and the shuffles to pack and unpack them cost more than they save:
+# without it the Faraday box ran 1.06 times faster in flight and 1.03 pressed (docs/dem.md). The
+# contact law's lanes are explicit SIMD and do not depend on it.
+set(NVS_SIMULATION_OPTIONS -Wno-maybe-uninitialized)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  list(APPEND NVS_SIMULATION_OPTIONS -fno-tree-slp-vectorize)
+endif()
+set_source_files_properties(simulation.cpp PROPERTIES COMPILE_OPTIONS "${NVS_SIMULATION_OPTIONS}")

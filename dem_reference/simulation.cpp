@@ -81,8 +81,7 @@ void Simulation::restore(EngineState state) {
 void Simulation::size_particle_arrays() {
   const Particles& p = state_.particles;
   const std::size_t n = p.size(), blocks = (n + particles_per_block - 1) / particles_per_block;
-  placement_.resize(n);
-  motion_.resize(n);
+  packed_.resize(n);
   relative_speed_.resize(n);
   reaction_force_.assign(n, Vec3{});
   reaction_torque_.assign(n, Vec3{});
@@ -113,8 +112,8 @@ bool Simulation::find_departed(std::vector<std::uint8_t>& departed) const {
   departed.assign(p.size(), 0);
   bool any = false;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const Placement& x = placement_[i];
-    const Vec3& v = motion_[i].v_half;
+    const Placement& x = packed_[i].at;
+    const Vec3& v = packed_[i].motion.v_half;
     const bool away = (x.x < 0.0 && v.x <= 0.0) || (x.x > plate.Lx && v.x >= 0.0) || (x.y < 0.0 && v.y <= 0.0) ||
                       (x.y > plate.Ly && v.y >= 0.0);
     if (!away || wall_active_[i] != 0) continue;
@@ -169,8 +168,7 @@ void Simulation::keep_particles(const std::vector<std::uint32_t>& order) {
   }
   state_.wall_stretch.swap(wall_stretch);
   state_.particles.permute(order);
-  permute_packed(placement_, order);
-  permute_packed(motion_, order);
+  permute_packed(packed_, order);
   permute_packed(relative_speed_, order);
   size_particle_arrays();
 }
@@ -266,8 +264,7 @@ void Simulation::permute_packed(aligned_vector<T>& values, const std::vector<std
 // The start of a run (kick_drift packs every later step).
 void Simulation::pack(std::size_t i, const Vec3& v_step, const Vec3& w_step) {
   const Particles& p = state_.particles;
-  placement_[i] = {p.x[i], p.y[i], p.z[i], p.radius[i]};
-  motion_[i] = {v_step, w_step, p.velocity(i), p.angular_velocity(i)};
+  packed_[i] = {{p.x[i], p.y[i], p.z[i], p.radius[i]}, {v_step, w_step, p.velocity(i), p.angular_velocity(i)}};
   const Vec3 u = v_step - reference_velocity_;
   relative_speed_[i] = std::abs(u.x) + std::abs(u.y) + std::abs(u.z);
 }
@@ -405,8 +402,7 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
   const std::size_t s = surface_count();
   // The arrays through local pointers: the pair flags are bytes, and a store through a byte may
   // alias anything, so with members the compiler reloaded every array's address after each flag.
-  const Placement* const placement = placement_.data();
-  const Motion* const motion = motion_.data();
+  const Packed* const packed = packed_.data();
   const std::uint32_t* const row_start = nl.row_start.data();
   const std::uint32_t* const partner = nl.partner.data();
   Vec3* const pair_stretch = nl.stretch.data();
@@ -452,8 +448,8 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
         __builtin_prefetch(&wall_stretch[ahead * s + static_cast<std::size_t>(std::countr_zero(bits))]);
       }
     }
-    const Placement& pi = placement[i];
-    const Motion& ki = motion[i];
+    const Placement& pi = packed[i].at;
+    const Motion& ki = packed[i].motion;
     const Vec3 xi{pi.x, pi.y, pi.z};
     const double ri = pi.r;
     const double own_speed = std::abs(ki.v_step.x) + std::abs(ki.v_step.y) + std::abs(ki.v_step.z);
@@ -528,7 +524,7 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
     if (pairs_listed > 0) {
       for (std::uint32_t q = row_start[i]; q < row_start[i + 1]; ++q) {
         const std::uint32_t j = partner[q];
-        const Placement& pj = placement[j];
+        const Placement& pj = packed[j].at;
         const double dx = pj.x - xi.x, dy = pj.y - xi.y, dz = pj.z - xi.z;
         const double rsum = ri + pj.r;
         const double dist2 = dx * dx + dy * dy + dz * dz, reach = rsum + pair_reach;
@@ -538,7 +534,7 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
             pair_active[q] = 0;
           }
         };
-        const Motion& kj = motion[j];
+        const Motion& kj = packed[j].motion;
         const Vec3 dv = ki.v_step - kj.v_step;
         // A touching pair acts (every reach below is at least rsum); one that does not touch
         // acts only if it can close within half a step. In the pressed bed two listed pairs in
@@ -600,15 +596,28 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
   const Vec3 frame_force_per_mass = g - settings_.gravity;
   double boundary_work = 0.0;
   std::size_t wall_k = 0, pair_k = 0;
+  // Local pointers, as above: the flags stored below are bytes.
+  const double* const mass = p.mass.data();
+  const std::uint32_t* const wall_surface = scratch.wall_surface.data();
+  const Vec3* const wall_velocity = scratch.wall_velocity.data();
+  const std::uint32_t* const wall_end = scratch.wall_end.data();
+  const std::uint32_t* const pair_index = scratch.pair_index.data();
+  const std::uint32_t* const pair_end = scratch.pair_end.data();
+  const std::uint8_t* const gathers_reactions = gathers_reactions_.data();
+  PairForce* const pair_force = pair_force_.data();
+  Vec3* const reaction_force = reaction_force_.data();
+  Vec3* const reaction_torque = reaction_torque_.data();
+  Vec3* const own_force = scratch.force.data();
+  Vec3* const own_torque = scratch.torque.data();
   for (std::size_t i = first; i < last; ++i) {
-    const double ri = placement[i].r, mi = p.mass[i];
+    const double ri = packed[i].at.r, mi = mass[i];
     Vec3 f = mi * g, torque{};
-    boundary_work += dot(mi * frame_force_per_mass, motion[i].v_step);
+    boundary_work += dot(mi * frame_force_per_mass, packed[i].motion.v_step);
     std::uint32_t touching = wall_active[i];
-    for (const std::size_t end = scratch.wall_end[i - first]; wall_k < end; ++wall_k) {
+    for (const std::size_t end = wall_end[i - first]; wall_k < end; ++wall_k) {
       const ContactLane& cw = wall_lanes[wall_k / lane_count];
       const std::size_t l = wall_k % lane_count;
-      const std::size_t w = scratch.wall_surface[wall_k];
+      const std::size_t w = wall_surface[wall_k];
       const std::uint32_t bit = 1u << w;
       wall_stretch[i * s + w] = {cw.sx[l], cw.sy[l], cw.sz[l]};
       touching = cw.overlap[l] > 0.0 ? touching | bit : touching & ~bit;
@@ -616,13 +625,13 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
       const Vec3 force{cw.fx[l], cw.fy[l], cw.fz[l]};
       f += force;
       torque += ri * Vec3{cw.ax[l], cw.ay[l], cw.az[l]};
-      boundary_work += dot(force, scratch.wall_velocity[wall_k]);
+      boundary_work += dot(force, wall_velocity[wall_k]);
     }
     wall_active[i] = touching;
-    for (const std::size_t end = scratch.pair_end[i - first]; pair_k < end; ++pair_k) {
+    for (const std::size_t end = pair_end[i - first]; pair_k < end; ++pair_k) {
       const ContactLane& cp = pair_lanes[pair_k / lane_count];
       const std::size_t l = pair_k % lane_count;
-      const std::uint32_t q = scratch.pair_index[pair_k];
+      const std::uint32_t q = pair_index[pair_k];
       pair_stretch[q] = {cp.sx[l], cp.sy[l], cp.sz[l]};
       if (cp.weight[l] == 0.0) {
         pair_active[q] = 0;
@@ -634,17 +643,17 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
       f += force;
       torque += ri * arm;
       const std::uint32_t j = partner[q];
-      if (gathers_reactions_[j]) {
-        pair_force_[q] = {force, arm};
+      if (gathers_reactions[j]) {
+        pair_force[q] = {force, arm};
       } else {
         // Fused, as in the gather (finish_block): both ways round alike whatever the compiler
         // contracts, so the sum is the same on any number of threads.
-        reaction_force_[j] -= force;
-        reaction_torque_[j] = mul_add(placement[j].r, arm, reaction_torque_[j]);
+        reaction_force[j] -= force;
+        reaction_torque[j] = mul_add(packed[j].at.r, arm, reaction_torque[j]);
       }
     }
-    scratch.force[i % particles_per_block] = f;
-    scratch.torque[i % particles_per_block] = torque;
+    own_force[i % particles_per_block] = f;
+    own_torque[i % particles_per_block] = torque;
   }
   tally.boundary_work += spring_dt * boundary_work;
 }
@@ -678,7 +687,7 @@ void Simulation::finish_block(std::size_t block, bool drift_next, const Vec3* ow
       f = rf + f;
       t = rt + t;
     }
-    Vec3 v = motion_[j].v_half, w = motion_[j].w_half;
+    Vec3 v = packed_[j].motion.v_half, w = packed_[j].motion.w_half;
     const double a = half_dt * p.inv_mass[j], b = half_dt * p.inv_inertia[j];
     if (kick) {
       v = mul_add(a, f, v);
@@ -686,7 +695,7 @@ void Simulation::finish_block(std::size_t block, bool drift_next, const Vec3* ow
     }
     // In the same loop, while the particle is in registers.
     if (drift_next) {
-      const Placement& x = placement_[j];
+      const Placement& x = packed_[j].at;
       kick_drift(j, a, b, f, t, {x.x, x.y, x.z}, v, w, drifted);
     } else {
       // The step's forces are kept for the first kick of the next call to advance.
@@ -710,8 +719,7 @@ void Simulation::finish_block(std::size_t block, bool drift_next, const Vec3* ow
   w = mul_add(b, t, w);
   const Vec3 x = mul_add(dt, v, x_now);
   const Vec3 v_step = mul_add(a, f, v), w_step = mul_add(b, t, w);
-  placement_[i] = {x.x, x.y, x.z, p.radius[i]};
-  motion_[i] = {v_step, w_step, v, w};
+  packed_[i] = {{x.x, x.y, x.z, p.radius[i]}, {v_step, w_step, v, w}};
   const Vec3 u = v_step - reference_velocity_;
   const double relative_speed = std::abs(u.x) + std::abs(u.y) + std::abs(u.z);
   relative_speed_[i] = relative_speed;
@@ -774,10 +782,10 @@ void Simulation::choose_wall_scan(double spring_dt) {
   if (!scan_walls_) return;
   wall_scan_gap_ = 2.0 * skin + reach;
   if (settings_.particle_contacts) {
-    for (std::size_t i = 0; i < placement_.size(); ++i) {
-      scan_x_[i] = placement_[i].x;
-      scan_y_[i] = placement_[i].y;
-      scan_z_[i] = placement_[i].z;
+    for (std::size_t i = 0; i < packed_.size(); ++i) {
+      scan_x_[i] = packed_[i].at.x;
+      scan_y_[i] = packed_[i].at.y;
+      scan_z_[i] = packed_[i].at.z;
     }
   }
   wall_scan_point_.clear();
@@ -895,10 +903,10 @@ void Simulation::sync_particles(bool velocities) {
   if (!particles_behind_) return;
   Particles& p = state_.particles;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const Placement& x = placement_[i];
+    const Placement& x = packed_[i].at;
     p.x[i] = x.x; p.y[i] = x.y; p.z[i] = x.z;
     if (!velocities) continue;
-    const Motion& m = motion_[i];
+    const Motion& m = packed_[i].motion;
     p.vx[i] = m.v_half.x; p.vy[i] = m.v_half.y; p.vz[i] = m.v_half.z;
     p.wx[i] = m.w_half.x; p.wy[i] = m.w_half.y; p.wz[i] = m.w_half.z;
   }

@@ -248,20 +248,24 @@ class Simulation {
   EngineSettings settings_;
   EngineState state_;
   std::vector<BlockTally> tallies_;
-  // Each particle packed for the force loop by the drift, so that a neighbour's data is two cache
-  // lines: where it is, and its velocities predicted at the step (for the dashpots) and at the half
-  // step (for the tangential spring's stretch).
-  struct alignas(32) Placement {
+  // Each particle packed for the force loop by the drift into one record of two cache lines: where
+  // it is, and its velocities predicted at the step (for the dashpots) and at the half step (for
+  // the tangential spring's stretch). A neighbour's data is then two adjacent lines, one stream.
+  struct Placement {
     double x, y, z, r;
   };
-  struct alignas(32) Motion {
+  struct Motion {
     Vec3 v_step, w_step, v_half, w_half;
   };
+  struct alignas(64) Packed {
+    Placement at;
+    Motion motion;
+  };
+  static_assert(sizeof(Packed) == 2 * cache_line);
   void pack(std::size_t i, const Vec3& v_step, const Vec3& w_step);
   template <class T>
   static void permute_packed(aligned_vector<T>& values, const std::vector<std::uint32_t>& order);
-  aligned_vector<Placement> placement_;
-  aligned_vector<Motion> motion_;
+  aligned_vector<Packed> packed_;
   // Between the steps of a call to advance the packed records hold the positions and half-step
   // velocities, and Particles' x, v and w are left behind (two streams fewer of each in the
   // per-particle loops); sync_particles brings them up to date where they are read (the
