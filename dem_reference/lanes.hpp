@@ -2,7 +2,8 @@
 // force loop evaluates the contact laws on this many contacts at once (contact_batch.hpp). Its width
 // is the machine's (8 with AVX-512, 4 with AVX2, 2 with SSE2) and never changes a result's
 // dependence on the thread count. `choose(m, a, b)` is a per-lane a where m holds, b elsewhere, and
-// plain m ? a : b on one double, so a law's cases are written once for both.
+// plain m ? a : b on one double, and `any_of(m)` whether m holds on any lane, so a law's cases are
+// written once for both.
 #pragma once
 
 #include "dem_reference/vec3.hpp"
@@ -18,6 +19,8 @@ using LaneMask = Lanes::mask_type;
 inline constexpr std::size_t lane_count = Lanes::size();
 
 inline double choose(bool m, double a, double b) { return m ? a : b; }
+inline bool any_of(bool m) { return m; }
+using stdx::any_of;
 inline Lanes choose(const LaneMask& m, const Lanes& a, const Lanes& b) {
   Lanes r = b;
   stdx::where(m, r) = a;

@@ -47,13 +47,20 @@ struct CundallStrackTangential {
     const T s_n = dot(stretch, normal);
     const T x = choose(length2_before > zero, s_n * s_n / length2_before, zero);
     stretch -= s_n * normal;
-    stretch *= choose(x < series_limit, one + x * (0.5 + 0.375 * x), choose(x < one, one / sqrt(one - x), one));
+    // The square roots and divisions of the rare cases (a turn beyond the series, a sliding contact)
+    // only where a contact of the lane needs them: they are most of the law's cost.
+    T factor = one + x * (0.5 + 0.375 * x);
+    const auto beyond_series = !(x < series_limit);
+    if (any_of(beyond_series)) factor = choose(beyond_series, choose(x < one, one / sqrt(one - x), one), factor);
+    stretch *= factor;
     Vector3<T> f = -(k_t * stretch + eta_t * v_t);
     const T limit = mu * abs(normal_force);
     const T magnitude2 = norm_squared(f);
     const auto sliding = magnitude2 > limit * limit;
-    f = choose(sliding, (limit / sqrt(magnitude2)) * f, f);
-    stretch = choose(sliding, -inv_k_t * (f + eta_t * v_t), stretch);
+    if (any_of(sliding)) {
+      f = choose(sliding, (limit / sqrt(magnitude2)) * f, f);
+      stretch = choose(sliding, -inv_k_t * (f + eta_t * v_t), stretch);
+    }
     return {f, choose(sliding, -dot(f, v_t), eta_t * norm_squared(v_t)), 0.5 * k_t * norm_squared(stretch)};
   }
 };
