@@ -1,5 +1,5 @@
 add_library(nvs_dem_reference
-  contact_parameters.cpp particles.cpp plane_wall.cpp flexible_plate.cpp neighbour_list.cpp simulation.cpp
+  contact_parameters.cpp particles.cpp plane_wall.cpp flexible_plate.cpp neighbour_list.cpp simulation.cpp finish_rows.cpp
   scene.cpp scene_file.cpp vtk_output.cpp checkpoint.cpp scene_run.cpp lammps_export.cpp plate_pattern.cpp)
 add_library(nvs::dem_reference ALIAS nvs_dem_reference)
 target_include_directories(nvs_dem_reference PUBLIC ${PROJECT_SOURCE_DIR})
@@ -20,4 +20,4 @@ set(NVS_SIMULATION_OPTIONS -Wno-maybe-uninitialized)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   list(APPEND NVS_SIMULATION_OPTIONS -fno-tree-slp-vectorize)
 endif()
-set_source_files_properties(simulation.cpp PROPERTIES COMPILE_OPTIONS "${NVS_SIMULATION_OPTIONS}")
+set_source_files_properties(simulation.cpp finish_rows.cpp PROPERTIES COMPILE_OPTIONS "${NVS_SIMULATION_OPTIONS}")

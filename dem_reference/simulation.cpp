@@ -2,6 +2,7 @@
 
 #include "common/error.hpp"
 #include "dem_reference/contact_batch.hpp"
+#include "dem_reference/rows_avx512.hpp"  // NVS_DEM_AVX512_ROWS
 
 #include <algorithm>
 #include <array>
@@ -664,7 +665,11 @@ void Simulation::finish_block(std::size_t block, bool drift_next, const Vec3* ow
   const double half_dt = 0.5 * settings_.time_step;
   const bool kick = half_dt > 0.0 && state_.forces_ready;
   DriftTally drifted;
-  for (std::size_t j = block * particles_per_block; j < block_end(block); ++j) {
+  std::size_t j = block * particles_per_block;
+#ifdef NVS_DEM_AVX512_ROWS
+  if (drift_next) j = finish_rows(block, kick, own_force, own_torque, drifted);
+#endif
+  for (; j < block_end(block); ++j) {
     Vec3 f = own_force[j % particles_per_block], t = own_torque[j % particles_per_block];
     if (settings_.particle_contacts) {
       // The reactions of the pairs in which j is second, summed in increasing order of the first
