@@ -536,7 +536,6 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
           }
         };
         const Motion& kj = packed[j].motion;
-        const Vec3 dv = ki.v_step - kj.v_step;
         // A touching pair acts (every reach below is at least rsum); one that does not touch
         // acts only if it can close within half a step. In the pressed bed two listed pairs in
         // three touch, and skip the tests.
@@ -556,6 +555,7 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
           // square root needed. A bed in flight has most pairs a fraction of a micrometre apart
           // but hardly approaching (measured in the Faraday box: 0.86 pairs per particle within
           // the first reach, 0.02 touching).
+          const Vec3 dv = ki.v_step - kj.v_step;
           const double dv_l1 = std::abs(dv.x) + std::abs(dv.y) + std::abs(dv.z);
           const double approach = std::abs(dv.x * dx + dv.y * dy + dv.z * dz) + rounding_share * reach * (dv_l1 + 2.0 * spin_bound_);
           if (dist2 - rsum * rsum >= spring_dt * approach * bound_margin + rounding_share * rsum * rsum) {
@@ -567,6 +567,7 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
         const std::size_t k = pairs_found % lane_count;
         const double distance = std::sqrt(dist2);
         const Vec3 n = (1.0 / distance) * Vec3{dx, dy, dz};
+        const Vec3 dv = ki.v_step - kj.v_step;
         const Vec3 rw = ri * ki.w_step + pj.r * kj.w_step;
         const Vec3 dh = ki.v_half - kj.v_half, rh = ri * ki.w_half + pj.r * kj.w_half;
         const Vec3 vc = dv + cross(rw, n), vh = dh + cross(rh, n);
