@@ -22,6 +22,8 @@
 #ifdef NVS_DEM_AVX512_ROWS
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 
 namespace nvs::dem {
 
@@ -58,7 +60,9 @@ std::size_t Simulation::finish_rows(std::size_t block, bool kick, const Vec3* ow
     if (contacts) {
       // A particle that gathers its reactions (see finish_block) sums them into its slot of
       // reaction_force_, which the pair loop leaves at zero for it.
-      for (std::size_t k = j; k < j + row; ++k) {
+      std::uint64_t row_gathers;  // the row's eight flags at once: almost always none
+      std::memcpy(&row_gathers, gathers + j, sizeof row_gathers);
+      for (std::size_t k = j; row_gathers != 0 && k < j + row; ++k) {
         if (!gathers[k]) continue;
         Vec3 rf, rt;
         const double rk = p.radius[k];
