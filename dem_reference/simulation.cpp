@@ -660,6 +660,14 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
   tally.boundary_work += spring_dt * boundary_work;
 }
 
+bool Simulation::has_vector_rows() {
+#ifdef NVS_DEM_AVX512_ROWS
+  return true;
+#else
+  return false;
+#endif
+}
+
 void Simulation::finish_block(std::size_t block, bool drift_next, const Vec3* own_force, const Vec3* own_torque) {
   Particles& p = state_.particles;
   const NeighbourList& nl = state_.neighbours;
@@ -668,7 +676,7 @@ void Simulation::finish_block(std::size_t block, bool drift_next, const Vec3* ow
   DriftTally drifted;
   std::size_t j = block * particles_per_block;
 #ifdef NVS_DEM_AVX512_ROWS
-  if (drift_next) j = finish_rows(block, kick, own_force, own_torque, drifted);
+  if (drift_next && settings_.vector_rows) j = finish_rows(block, kick, own_force, own_torque, drifted);
 #endif
   for (; j < block_end(block); ++j) {
     Vec3 f = own_force[j % particles_per_block], t = own_torque[j % particles_per_block];

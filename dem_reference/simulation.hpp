@@ -56,6 +56,10 @@ struct EngineSettings {
   bool adaptive_skin = true;                     // each list's skin chosen in [skin / 10, skin]
   std::optional<SinusoidalMotion> frame_motion;  // set: integrate in the frame of a box moving so
   unsigned threads = 1;
+  // The end of each step on rows of eight particles where the engine was built with AVX-512
+  // (finish_rows.cpp); false: the scalar loop for every particle. The same trajectory bit for bit
+  // either way (tested): a switch for that check, not a model choice.
+  bool vector_rows = true;
 };
 
 struct EnergyBudget {
@@ -107,6 +111,9 @@ class Simulation {
   double time() const { return state_.time; }
   const Particles& particles() const { return state_.particles; }
   const EngineSettings& settings() const { return settings_; }
+  // Whether this build has the rows of EngineSettings::vector_rows, and the switch itself.
+  static bool has_vector_rows();
+  void set_vector_rows(bool on) { settings_.vector_rows = on; }
   const std::vector<PlaneWall>& walls() const { return walls_; }
   const std::optional<FlexiblePlate>& plate() const { return plate_; }
   EnergyBudget energy() const;

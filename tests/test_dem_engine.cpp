@@ -2,7 +2,7 @@
 // convention, analytic rolling, energy conservation and the energy budget, a brute-force pair
 // search, the Navier series of plate_mechanics, the lab frame against the box frame, the angle of
 // repose's surface analysis on a heap of known flanks, and the removal of beads that leave the plate
-// against their free-flight energy.
+// against their free-flight energy; and the engine's AVX-512 rows against its scalar loop.
 #include "dem_reference/checkpoint.hpp"
 #include "dem_reference/contact_parameters.hpp"
 #include "dem_reference/flexible_plate.hpp"
@@ -171,6 +171,43 @@ TEST_CASE("adaptive skin: thinner lists in a settled bed, the same motion as the
   adaptive->advance(std::llround(0.1 / d.time_step) - steps);
   INFO("at 0.1 s: skin " << adaptive->state().skin / d.skin << " of the largest");
   CHECK(adaptive->state().skin < 0.5 * d.skin);
+}
+
+TEST_CASE("vector rows: the end of a step on AVX-512 rows equals the scalar loop bit for bit", "[dem][threads]") {
+  // The poured bed of the adaptive-skin test (friction, damping, walls, many contacts) on two
+  // threads, so that some particles gather their reactions from the other thread's pairs; once
+  // with the rows of eight particles (finish_rows.cpp), once with the scalar loop alone. The two
+  // must give the same positions and velocities, not just close ones: the same operations in the
+  // same order on each lane.
+  if (!Simulation::has_vector_rows()) {
+    WARN("this build has no AVX-512 rows: both runs take the scalar loop");
+  }
+  Scene s;
+  s.t_end = 1.0;
+  s.material = {2500.0, 0.7, 0.5, 0.3, std::nullopt, 0.05, 0.5};
+  s.fill = FillSpec{400, 0.5e-3, 0.05e-3, 2.0, {0, 0, 0}, {4e-3, 4e-3, 8e-3}, {}, 0.5, 0.02, 7};
+  s.box = BoxSpec{{0, 0, 0}, {4e-3, 4e-3, 8e-3}, false, {}, false};
+  DerivedParameters d;
+  auto rows = build_simulation(s, 2, &d);
+  auto scalar = build_simulation(s, 2, &d);
+  scalar->set_vector_rows(false);
+  // Into the pour, where the beads land and collide (the adaptive-skin test's 2 ms and more).
+  const long long steps = std::llround(6e-3 / d.time_step);
+  rows->advance(steps);
+  scalar->advance(steps);
+  const Particles &a = rows->particles(), &b = scalar->particles();
+  REQUIRE(a.size() == b.size());
+  std::size_t differing = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const bool same = a.x[i] == b.x[i] && a.y[i] == b.y[i] && a.z[i] == b.z[i] && a.vx[i] == b.vx[i] &&
+                      a.vy[i] == b.vy[i] && a.vz[i] == b.vz[i] && a.wx[i] == b.wx[i] && a.wy[i] == b.wy[i] &&
+                      a.wz[i] == b.wz[i];
+    if (!same) ++differing;
+  }
+  INFO(steps << " steps, " << rows->energy().dissipated << " J dissipated");
+  CHECK(rows->energy().dissipated > 0.0);
+  CHECK(differing == 0);
+  CHECK(rows->energy().balance() == scalar->energy().balance());
 }
 
 TEST_CASE("angle of repose: the flank fit recovers the slopes of a constructed heap", "[dem][validation]") {
