@@ -10,8 +10,8 @@
 // of the registers by 8 x 8 transposes (rows_avx512.hpp), not through memory. Max and min reduce in
 // any order; the velocity sum is summed per lane first, which changes its last bits, but it only
 // sets the reference velocity of bounds that spare work (forces_on_particles), never a force.
-// Measured against the scalar loop on the Faraday box: flight 1.10 and pressed bed 1.065 times
-// faster over the whole step (docs/dem.md, eighth round).
+// Its first version made the whole step on the Faraday box 1.10 times faster in flight and 1.065
+// times pressed against the scalar loop, before two refinements (docs/dem.md, eighth round).
 //
 // Compiled only where the machine has AVX-512 and FMA (NVS_DEM_AVX512_ROWS); elsewhere finish_block
 // runs its scalar loop alone.
