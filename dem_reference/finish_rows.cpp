@@ -30,7 +30,6 @@ namespace nvs::dem {
 std::size_t Simulation::finish_rows(std::size_t block, bool kick, const Vec3* own_force, const Vec3* own_torque, DriftTally& drifted) {
   using namespace avx512;
   const Particles& p = state_.particles;
-  const NeighbourList& nl = state_.neighbours;
   const __m512d half_dt = _mm512_set1_pd(0.5 * settings_.time_step), dt = _mm512_set1_pd(settings_.time_step);
   const __m512d ref_vx = _mm512_set1_pd(reference_velocity_.x), ref_vy = _mm512_set1_pd(reference_velocity_.y),
                 ref_vz = _mm512_set1_pd(reference_velocity_.z);
@@ -63,17 +62,7 @@ std::size_t Simulation::finish_rows(std::size_t block, bool kick, const Vec3* ow
       std::uint64_t row_gathers;  // the row's eight flags at once: almost always none
       std::memcpy(&row_gathers, gathers + j, sizeof row_gathers);
       for (std::size_t k = j; row_gathers != 0 && k < j + row; ++k) {
-        if (!gathers[k]) continue;
-        Vec3 rf, rt;
-        const double rk = p.radius[k];
-        for (std::uint32_t c = nl.column_start[k]; c < nl.column_start[k + 1]; ++c) {
-          const std::uint32_t q = nl.column_pair[c];
-          if (!pair_active_[q]) continue;
-          rf -= pair_force_[q].force;
-          rt = mul_add(rk, pair_force_[q].arm, rt);
-        }
-        reaction_force_[k] = rf;
-        reaction_torque_[k] = rt;
+        if (gathers[k]) gather_reactions(k, reaction_force_[k], reaction_torque_[k]);
       }
       double* const rf_row = reaction_force + 3 * j;
       double* const rt_row = reaction_torque + 3 * j;

@@ -668,9 +668,21 @@ bool Simulation::has_vector_rows() {
 #endif
 }
 
+void Simulation::gather_reactions(std::size_t j, Vec3& force, Vec3& torque) const {
+  const NeighbourList& nl = state_.neighbours;
+  const double rj = state_.particles.radius[j];
+  force = torque = Vec3{};
+  for (std::uint32_t k = nl.column_start[j]; k < nl.column_start[j + 1]; ++k) {
+    const std::uint32_t q = nl.column_pair[k];
+    if (!pair_active_[q]) continue;
+    const PairForce& pf = pair_force_[q];
+    force -= pf.force;
+    torque = mul_add(rj, pf.arm, torque);
+  }
+}
+
 void Simulation::finish_block(std::size_t block, bool drift_next, const Vec3* own_force, const Vec3* own_torque) {
   Particles& p = state_.particles;
-  const NeighbourList& nl = state_.neighbours;
   const double half_dt = 0.5 * settings_.time_step;
   const bool kick = half_dt > 0.0 && state_.forces_ready;
   DriftTally drifted;
@@ -685,14 +697,7 @@ void Simulation::finish_block(std::size_t block, bool drift_next, const Vec3* ow
       // particle, then j's own forces.
       Vec3 rf, rt;
       if (gathers_reactions_[j]) {
-        const double rj = p.radius[j];
-        for (std::uint32_t k = nl.column_start[j]; k < nl.column_start[j + 1]; ++k) {
-          const std::uint32_t q = nl.column_pair[k];
-          if (!pair_active_[q]) continue;
-          const PairForce& pf = pair_force_[q];
-          rf -= pf.force;
-          rt = mul_add(rj, pf.arm, rt);
-        }
+        gather_reactions(j, rf, rt);
       } else {
         rf = reaction_force_[j];
         rt = reaction_torque_[j];

@@ -156,6 +156,9 @@ class Simulation {
   };
   void kick_drift(std::size_t i, double a, double b, const Vec3& f, const Vec3& t, const Vec3& x, Vec3 v, Vec3 w, DriftTally& drifted);
   void record_drift(std::size_t block, const DriftTally& drifted);
+  // The reactions on j of the pairs in which it is second, summed in increasing order of the first
+  // particle, from pair_force_ (for a particle of gathers_reactions_).
+  void gather_reactions(std::size_t j, Vec3& force, Vec3& torque) const;
   // finish_block with the drift on the block's whole rows of eight particles where the machine has
   // AVX-512 (rows_avx512.hpp); returns the first particle left for the scalar loop.
   std::size_t finish_rows(std::size_t block, bool kick, const Vec3* own_force, const Vec3* own_torque, DriftTally& drifted);
