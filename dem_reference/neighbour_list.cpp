@@ -12,6 +12,10 @@ namespace {
 // box) must not make the grid huge; the cells then grow, which only lengthens the search.
 constexpr double max_cells_per_particle = 8.0;
 
+// Chunks of rows per thread in a threaded build: several, so that a thread that draws the denser
+// part of the bed does not hold the others up.
+constexpr std::size_t chunks_per_thread = 4;
+
 struct CellGrid {
   Vec3 origin;
   double width = 1.0;
@@ -72,7 +76,7 @@ std::vector<std::uint32_t> NeighbourList::spatial_order(const Particles& p, doub
   return order;
 }
 
-void NeighbourList::build(const Particles& p, double skin, std::vector<PairHistory> history) {
+void NeighbourList::build(const Particles& p, double skin, std::vector<PairHistory> history, WorkerTeam* team) {
   const std::size_t n = p.size();
   const CellGrid grid(p, pair_cutoff(p, skin));
   // Particles of each cell, in index order (counting sort).
@@ -90,48 +94,83 @@ void NeighbourList::build(const Particles& p, double skin, std::vector<PairHisto
 
   std::sort(history.begin(), history.end(),
             [](const PairHistory& a, const PairHistory& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
-  auto carried = history.begin();
 
+  // The rows in chunks of consecutive particles, each chunk on any thread, then joined in order:
+  // the same list whatever the number of threads. The chunks' buffers are kept from build to
+  // build (fresh ones cost page faults at every build).
+  const std::size_t chunks = team && team->size() > 1 ? chunks_per_thread * team->size() : 1;
+  if (chunks_.size() != chunks) chunks_.resize(chunks);
   row_start.assign(n + 1, 0);
-  outer_shell_pairs = 0;
-  partner.clear();
-  stretch.clear();
-  std::vector<std::uint32_t> row;
-  for (std::size_t i = 0; i < n; ++i) {
-    row.clear();
-    const auto& c = coords[i];
-    for (long long dz = -1; dz <= 1; ++dz) {
-      for (long long dy = -1; dy <= 1; ++dy) {
-        for (long long dx = -1; dx <= 1; ++dx) {
-          const std::array<long long, 3> nc{c[0] + dx, c[1] + dy, c[2] + dz};
-          if (nc[0] < 0 || nc[1] < 0 || nc[2] < 0 || nc[0] >= grid.count[0] || nc[1] >= grid.count[1] ||
-              nc[2] >= grid.count[2]) {
-            continue;
-          }
-          const auto cell = static_cast<std::size_t>(grid.index(nc));
-          for (std::uint32_t m = cell_start[cell]; m < cell_start[cell + 1]; ++m) {
-            const std::uint32_t j = members[m];
-            if (j <= i) continue;
-            const double rsum = p.radius[i] + p.radius[j];
-            const double cut = rsum + skin, inner = rsum + 0.5 * skin;
-            const double ddx = p.x[j] - p.x[i], ddy = p.y[j] - p.y[i], ddz = p.z[j] - p.z[i];
-            const double dist2 = ddx * ddx + ddy * ddy + ddz * ddz;
-            if (dist2 < cut * cut) {
-              row.push_back(j);
-              if (dist2 >= inner * inner) ++outer_shell_pairs;
+  auto build_rows = [&](std::size_t c) {
+    const std::size_t first = n * c / chunks, last = n * (c + 1) / chunks;
+    RowChunk& out = chunks_[c];
+    out.partner.clear();
+    out.stretch.clear();
+    // Locals, not the captured references: the pushes below would make the compiler reload them.
+    const double *const x = p.x.data(), *const y = p.y.data(), *const z = p.z.data(), *const radius = p.radius.data();
+    const double pair_skin = skin;
+    std::size_t outer = 0;
+    auto carried = std::lower_bound(history.begin(), history.end(), first,
+                                    [](const PairHistory& h, std::size_t i) { return h.i < i; });
+    std::vector<std::uint32_t> row;
+    for (std::size_t i = first; i < last; ++i) {
+      row.clear();
+      const auto& c3 = coords[i];
+      for (long long dz = -1; dz <= 1; ++dz) {
+        for (long long dy = -1; dy <= 1; ++dy) {
+          for (long long dx = -1; dx <= 1; ++dx) {
+            const std::array<long long, 3> nc{c3[0] + dx, c3[1] + dy, c3[2] + dz};
+            if (nc[0] < 0 || nc[1] < 0 || nc[2] < 0 || nc[0] >= grid.count[0] || nc[1] >= grid.count[1] ||
+                nc[2] >= grid.count[2]) {
+              continue;
+            }
+            const auto cell = static_cast<std::size_t>(grid.index(nc));
+            for (std::uint32_t m = cell_start[cell]; m < cell_start[cell + 1]; ++m) {
+              const std::uint32_t j = members[m];
+              if (j <= i) continue;
+              const double rsum = radius[i] + radius[j];
+              const double cut = rsum + pair_skin, inner = rsum + 0.5 * pair_skin;
+              const double ddx = x[j] - x[i], ddy = y[j] - y[i], ddz = z[j] - z[i];
+              const double dist2 = ddx * ddx + ddy * ddy + ddz * ddz;
+              if (dist2 < cut * cut) {
+                row.push_back(j);
+                if (dist2 >= inner * inner) ++outer;
+              }
             }
           }
         }
       }
+      std::sort(row.begin(), row.end());
+      for (const std::uint32_t j : row) {
+        while (carried != history.end() && (carried->i < i || (carried->i == i && carried->j < j))) ++carried;
+        const bool has = carried != history.end() && carried->i == i && carried->j == j;
+        out.partner.push_back(j);
+        out.stretch.push_back(has ? carried->stretch : Vec3{});
+      }
+      row_start[i + 1] = static_cast<std::uint32_t>(row.size());
     }
-    std::sort(row.begin(), row.end());
-    for (const std::uint32_t j : row) {
-      while (carried != history.end() && (carried->i < i || (carried->i == i && carried->j < j))) ++carried;
-      const bool has = carried != history.end() && carried->i == i && carried->j == j;
-      partner.push_back(j);
-      stretch.push_back(has ? carried->stretch : Vec3{});
+    out.outer_shell_pairs = outer;
+  };
+  if (chunks == 1) {
+    build_rows(0);
+  } else {
+    team->for_each_block(chunks, build_rows);
+  }
+  for (std::size_t i = 0; i < n; ++i) row_start[i + 1] += row_start[i];
+  outer_shell_pairs = 0;
+  if (chunks == 1) {
+    // The old list's buffers become the chunk's for the next build.
+    partner.swap(chunks_[0].partner);
+    stretch.swap(chunks_[0].stretch);
+    outer_shell_pairs = chunks_[0].outer_shell_pairs;
+  } else {
+    partner.clear();
+    stretch.clear();
+    for (const RowChunk& c : chunks_) {
+      outer_shell_pairs += c.outer_shell_pairs;
+      partner.insert(partner.end(), c.partner.begin(), c.partner.end());
+      stretch.insert(stretch.end(), c.stretch.begin(), c.stretch.end());
     }
-    row_start[i + 1] = static_cast<std::uint32_t>(partner.size());
   }
 
   column_start.assign(n + 1, 0);

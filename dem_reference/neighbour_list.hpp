@@ -10,6 +10,7 @@
 // Everything is deterministic: the same positions give the same list whatever the thread count.
 #pragma once
 
+#include "common/worker_team.hpp"
 #include "dem_reference/particles.hpp"
 #include "dem_reference/vec3.hpp"
 
@@ -42,11 +43,20 @@ class NeighbourList {
 
   // Builds the pairs for the current positions (cells of width pair_cutoff(p, skin)); springs of
   // pairs in `history` (indices in the current numbering, i < j) are carried over, all others start
-  // at zero.
-  void build(const Particles& p, double skin, std::vector<PairHistory> history);
+  // at zero. With a team of threads the rows are built on all of them (the same list).
+  void build(const Particles& p, double skin, std::vector<PairHistory> history, WorkerTeam* team = nullptr);
 
   // The pairs with a non-zero spring, for carrying across a reordering or into a checkpoint.
   std::vector<PairHistory> active_history() const;
+
+ private:
+  // A build's rows of one chunk of particles (build), before they are joined.
+  struct RowChunk {
+    std::vector<std::uint32_t> partner;
+    std::vector<Vec3> stretch;
+    std::size_t outer_shell_pairs = 0;
+  };
+  std::vector<RowChunk> chunks_;
 };
 
 // The largest pair cut-off, 2 R_max + skin: the smallest admissible cell width.

@@ -244,7 +244,7 @@ void Simulation::rebuild_neighbours(const std::vector<std::uint8_t>* departed) {
     h.j = b;
   }
   keep_particles(order);
-  state_.neighbours.build(p, skin, std::move(history));
+  state_.neighbours.build(p, skin, std::move(history), team_.get());
   state_.skin = skin;
   state_.list_built_step = state_.steps;
   state_.reference_x = p.x;

@@ -1,8 +1,9 @@
 // The DEM engine against independent values: the damped-oscillator solution for the restitution
 // convention, analytic rolling, energy conservation and the energy budget, a brute-force pair
-// search, the Navier series of plate_mechanics, the lab frame against the box frame, the angle of
-// repose's surface analysis on a heap of known flanks, and the removal of beads that leave the plate
-// against their free-flight energy; and the engine's AVX-512 rows against its scalar loop.
+// search (and the threaded build against the serial one), the Navier series of plate_mechanics,
+// the lab frame against the box frame, the angle of repose's surface analysis on a heap of known
+// flanks, and the removal of beads that leave the plate against their free-flight energy; and the
+// engine's AVX-512 rows against its scalar loop.
 #include "dem_reference/checkpoint.hpp"
 #include "dem_reference/contact_parameters.hpp"
 #include "dem_reference/flexible_plate.hpp"
@@ -17,6 +18,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -128,6 +130,40 @@ TEST_CASE("neighbour list: every pair within the cut-off, and only those, agains
     }
   }
   CHECK(columns == listed.size());
+  // Springs carried over from a history, and the same list when the rows are built on three
+  // threads (in chunks joined in order).
+  std::vector<PairHistory> history;
+  std::size_t k = 0;
+  for (const auto& [i, j] : expected) {
+    if (k++ % 3 == 0) history.push_back({i, j, {1e-6 * (i + 1), -2e-6, 3e-7 * j}});
+  }
+  NeighbourList serial, threaded;
+  serial.build(p, skin, history);
+  WorkerTeam team(3);
+  threaded.build(p, skin, history, &team);
+  std::size_t carried = 0;
+  for (std::uint32_t i = 0; i < p.size(); ++i) {
+    for (std::uint32_t q = serial.row_start[i]; q < serial.row_start[i + 1]; ++q) {
+      const auto h = std::find_if(history.begin(), history.end(), [&](const PairHistory& e) { return e.i == i && e.j == serial.partner[q]; });
+      if (h == history.end()) continue;
+      CHECK(serial.stretch[q].x == h->stretch.x);
+      CHECK(serial.stretch[q].y == h->stretch.y);
+      CHECK(serial.stretch[q].z == h->stretch.z);
+      ++carried;
+    }
+  }
+  CHECK(carried == history.size());
+  CHECK(threaded.row_start == serial.row_start);
+  CHECK(threaded.partner == serial.partner);
+  CHECK(threaded.column_start == serial.column_start);
+  CHECK(threaded.column_pair == serial.column_pair);
+  CHECK(threaded.outer_shell_pairs == serial.outer_shell_pairs);
+  bool same_springs = threaded.stretch.size() == serial.stretch.size();
+  for (std::size_t q = 0; same_springs && q < serial.stretch.size(); ++q) {
+    same_springs = threaded.stretch[q].x == serial.stretch[q].x && threaded.stretch[q].y == serial.stretch[q].y &&
+                   threaded.stretch[q].z == serial.stretch[q].z;
+  }
+  CHECK(same_springs);
 }
 
 TEST_CASE("adaptive skin: thinner lists in a settled bed, the same motion as the fixed skin", "[dem][neighbours]") {
