@@ -1,4 +1,4 @@
-// Rows of eight particles in AVX-512 registers, for the kick and drift (simulation.cpp): an 8 x 8
+// Rows of eight particles in AVX-512 registers, for the end of a step (finish_rows.cpp): an 8 x 8
 // transpose turns the first or second cache line of eight packed particle records (simulation.hpp,
 // one record per row) into one register per field (one lane per particle), and back; a
 // deinterleave turns eight consecutive Vec3 (24 doubles) into one register per component. Pure data
