@@ -286,6 +286,7 @@ void Simulation::split_blocks() {
   // blocks ran two threads at the speed of one, measured). A block's cost is its modelled work
   // times the measured pace of the run it was in. The cut only moves work between threads, never
   // changes a result.
+  measure_pace();
   const std::size_t blocks = tallies_.size(), threads = team_->size();
   std::vector<double> cost(blocks, 0.0);
   for (std::size_t t = 0; t + 1 < segments_.size() && segment_pace_.size() == threads; ++t) {
@@ -303,25 +304,33 @@ void Simulation::split_blocks() {
     if (done >= total * static_cast<double>(segments_.size()) / static_cast<double>(threads)) segments_.push_back(b + 1);
   }
   while (segments_.size() <= threads) segments_.push_back(blocks);
-  segment_seconds_.assign(threads, 0.0);
   steps_since_split_ = 0;
   mark_shared_blocks();
 }
 
-void Simulation::rebalance() {
-  // Each run's pace relative to the mean, from the time its thread spent in the force pass.
+void Simulation::measure_pace() {
+  // Each run's pace relative to the mean, once the busiest run has been timed for pace_window_s;
+  // half the new measurement and half the old, so that one interrupted window moves the cut only
+  // halfway.
   const std::size_t threads = team_->size();
+  if (segment_seconds_.size() != threads) {
+    segment_seconds_.assign(threads, 0.0);
+    segment_work_.assign(threads, 0.0);
+  }
+  if (*std::max_element(segment_seconds_.begin(), segment_seconds_.end()) < pace_window_s) return;
   std::vector<double> pace(threads, 1.0);
   double mean = 0.0;
   for (std::size_t t = 0; t < threads; ++t) {
-    double work = 0.0;
-    for (std::size_t b = segments_[t]; b < segments_[t + 1]; ++b) work += block_work(b);
-    if (work > 0.0 && segment_seconds_[t] > 0.0) pace[t] = segment_seconds_[t] / work;
+    if (segment_work_[t] > 0.0 && segment_seconds_[t] > 0.0) pace[t] = segment_seconds_[t] / segment_work_[t];
     mean += pace[t] / static_cast<double>(threads);
   }
-  segment_pace_.resize(threads);
-  for (std::size_t t = 0; t < threads; ++t) segment_pace_[t] = pace[t] / mean;
-  split_blocks();
+  const bool first = segment_pace_.size() != threads;
+  segment_pace_.resize(threads, 1.0);
+  for (std::size_t t = 0; t < threads; ++t) {
+    segment_pace_[t] = first ? pace[t] / mean : 0.5 * (segment_pace_[t] + pace[t] / mean);
+  }
+  segment_seconds_.assign(threads, 0.0);
+  segment_work_.assign(threads, 0.0);
 }
 
 void Simulation::mark_shared_blocks() {
@@ -912,7 +921,7 @@ void Simulation::advance(long long steps) {
     }
     compute_forces(settings_.time_step, k + 1 < steps);
     particles_behind_ = true;
-    if (team_->size() > 1 && ++steps_since_split_ >= rebalance_steps) rebalance();
+    if (team_->size() > 1 && ++steps_since_split_ >= rebalance_steps) split_blocks();
   }
   // The last step's kick wrote the velocities at the whole step; only the positions are behind.
   sync_particles(false);

@@ -196,8 +196,9 @@ class Simulation {
   void choose_wall_scan(double spring_dt);
   void split_blocks();
   // task(block) or task(block, thread); `thread` numbers the contiguous run of blocks, which one
-  // thread works through at a time (its scratch space). With `timed`, each run's time is added to
-  // segment_seconds_.
+  // thread works through at a time (its scratch space). With `timed`, each run's time and its
+  // modelled work (after the task, which counts the block's contacts) are added to
+  // segment_seconds_ and segment_work_.
   template <class Task>
   void for_each_block(const Task& task, bool timed = false) {
     team_->for_each_block(segments_.size() - 1, [&](std::size_t t) {
@@ -209,20 +210,27 @@ class Simulation {
           task(b);
         }
       }
-      if (timed) segment_seconds_[t] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (!timed) return;
+      double work = 0.0;
+      for (std::size_t b = segments_[t]; b < segments_[t + 1]; ++b) work += block_work(b);
+      segment_seconds_[t] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      segment_work_[t] += work;
     });
   }
   std::vector<std::size_t> segments_;  // thread t runs blocks [segments_[t], segments_[t + 1])
   // The runs are cut by a model of each block's work (split_blocks) times each run's measured pace
-  // (seconds per unit of modelled work), renewed after rebalance_steps steps without a list build
-  // on several threads. Every build cuts the runs again with the pace last measured, and restarts
-  // the count: a pace timed across builds (the flight phase rebuilds every ~90 steps) steered the
-  // cut worse than the model alone (flight, 2 threads: 1.93, 1.92 -> 1.81, 1.78e7, measured).
+  // (seconds per unit of modelled work). The pace is what the model misses, and on a virtual
+  // machine also how fast each core is lent: one of this machine's two cores ran the same
+  // one-thread job at 0.63 s and the other at 0.89 s, alone or together (docs/dem.md). It is
+  // measured over pace_window_s of the busiest run's time, across list builds (the work is counted
+  // at each step, so a build's reordering does not spoil it), and the runs are cut again at every
+  // build and after rebalance_steps steps without one.
   double block_work(std::size_t block) const;
-  void rebalance();
-  std::vector<double> segment_seconds_, segment_pace_;
+  void measure_pace();
+  std::vector<double> segment_seconds_, segment_work_, segment_pace_;
   long long steps_since_split_ = 0;
   static constexpr long long rebalance_steps = 500;
+  static constexpr double pace_window_s = 0.02;
 
   std::vector<PlaneWall> walls_;
   std::vector<SurfaceNow> walls_now_;
