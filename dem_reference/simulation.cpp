@@ -162,15 +162,11 @@ void Simulation::remove_departed(const std::vector<std::uint8_t>& departed) {
 }
 
 void Simulation::keep_particles(const std::vector<std::uint32_t>& order) {
-  const std::size_t s = surface_count();
-  aligned_vector<Vec3> wall_stretch(order.size() * s);
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    for (std::size_t w = 0; w < s; ++w) wall_stretch[k * s + w] = state_.wall_stretch[order[k] * s + w];
-  }
-  state_.wall_stretch.swap(wall_stretch);
+  permute_rows(state_.wall_stretch, order, surface_count(), wall_stretch_spare_);
   state_.particles.permute(order);
-  permute_packed(packed_, order);
-  permute_packed(relative_speed_, order);
+  permute_rows(packed_, order, 1, packed_spare_);
+  aligned_vector<double> relative_speed;
+  permute_rows(relative_speed_, order, 1, relative_speed);
   size_particle_arrays();
 }
 
@@ -256,10 +252,13 @@ void Simulation::rebuild_neighbours(const std::vector<std::uint8_t>* departed) {
 }
 
 template <class T>
-void Simulation::permute_packed(aligned_vector<T>& values, const std::vector<std::uint32_t>& order) {
-  aligned_vector<T> out(order.size());
-  for (std::size_t k = 0; k < order.size(); ++k) out[k] = values[order[k]];
-  values.swap(out);
+void Simulation::permute_rows(aligned_vector<T>& values, const std::vector<std::uint32_t>& order, std::size_t width,
+                              aligned_vector<T>& spare) {
+  spare.resize(order.size() * width);
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    for (std::size_t c = 0; c < width; ++c) spare[k * width + c] = values[order[k] * width + c];
+  }
+  values.swap(spare);
 }
 
 // The start of a run (kick_drift packs every later step).

@@ -284,9 +284,14 @@ class Simulation {
   };
   static_assert(sizeof(Packed) == 2 * cache_line);
   void pack(std::size_t i, const Vec3& v_step, const Vec3& w_step);
+  // Rows of `width` values put in the order `order` gives, through `spare`, the buffer of the last
+  // reordering: a fresh one costs page faults at every list build (the two large arrays took 0.7 ms
+  // of the Faraday box's 1.4 ms of serial time per build in flight, measured).
   template <class T>
-  static void permute_packed(aligned_vector<T>& values, const std::vector<std::uint32_t>& order);
-  aligned_vector<Packed> packed_;
+  static void permute_rows(aligned_vector<T>& values, const std::vector<std::uint32_t>& order, std::size_t width,
+                           aligned_vector<T>& spare);
+  aligned_vector<Packed> packed_, packed_spare_;
+  aligned_vector<Vec3> wall_stretch_spare_;
   // Between the steps of a call to advance the packed records hold the positions and half-step
   // velocities, and Particles' x, v and w are left behind (two streams fewer of each in the
   // per-particle loops); sync_particles brings them up to date where they are read (the
