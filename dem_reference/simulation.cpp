@@ -335,7 +335,6 @@ void Simulation::measure_pace() {
 void Simulation::mark_shared_blocks() {
   // A particle whose lowest first partner (the first of its column) lies in an earlier thread's run
   // of blocks receives forces from two threads.
-  const NeighbourList& nl = state_.neighbours;
   const std::size_t n = state_.particles.size();
   std::vector<std::size_t> segment_of(tallies_.size());
   for (std::size_t t = 0; t + 1 < segments_.size(); ++t) {
@@ -345,11 +344,8 @@ void Simulation::mark_shared_blocks() {
   block_shared_.assign(tallies_.size(), 0);
   if (!settings_.particle_contacts) return;
   for (std::size_t j = 0; j < n; ++j) {
-    if (nl.column_start[j] == nl.column_start[j + 1]) continue;
-    const std::uint32_t q = nl.column_pair[nl.column_start[j]];
-    const auto row = std::upper_bound(nl.row_start.begin(), nl.row_start.end(), q) - nl.row_start.begin() - 1;
-    const std::size_t first_partner = static_cast<std::size_t>(row);
-    if (segment_of[first_partner / particles_per_block] < segment_of[j / particles_per_block]) {
+    if (first_partner_[j] == no_partner) continue;
+    if (segment_of[first_partner_[j] / particles_per_block] < segment_of[j / particles_per_block]) {
       gathers_reactions_[j] = 1;
       block_shared_[j / particles_per_block] = 1;
     }
@@ -357,31 +353,43 @@ void Simulation::mark_shared_blocks() {
 }
 
 void Simulation::sync_contact_flags() {
-  const std::size_t pairs = state_.neighbours.pair_count();
-  pair_force_.assign(pairs, PairForce{});
-  auto nonzero = [](const Vec3& v) { return v.x != 0.0 || v.y != 0.0 || v.z != 0.0; };
+  // Per pair and per particle, in chunks of rows on all threads: each chunk writes only its own
+  // rows' pairs and particles, and first_partner_ of the particles whose first listed pair is in
+  // its rows (one writer each).
+  const Particles& p = state_.particles;
+  const NeighbourList& nl = state_.neighbours;
+  const std::size_t n = p.size(), s = surface_count(), pairs = nl.pair_count();
+  pair_force_.resize(pairs);
   pair_active_.resize(pairs);
   pair_sqrt_m_eff_.resize(pairs);
   pair_inv_diameter_.resize(pairs);
-  const Particles& p = state_.particles;
-  const NeighbourList& nl = state_.neighbours;
-  for (std::size_t i = 0; i + 1 < nl.row_start.size(); ++i) {
-    for (std::uint32_t q = nl.row_start[i]; q < nl.row_start[i + 1]; ++q) {
-      const double mi = p.mass[i], mj = p.mass[nl.partner[q]];
-      pair_sqrt_m_eff_[q] = std::sqrt(mi * mj / (mi + mj));
-      pair_inv_diameter_[q] = 0.5 / std::min(p.radius[i], p.radius[nl.partner[q]]);
-    }
-  }
-  for (std::size_t q = 0; q < pairs; ++q) pair_active_[q] = nonzero(state_.neighbours.stretch[q]) ? 1 : 0;
-  const std::size_t n = state_.particles.size(), s = surface_count();
   sqrt_mass_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) sqrt_mass_[i] = std::sqrt(p.mass[i]);
-  wall_active_.assign(n, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t w = 0; w < s; ++w) {
-      if (nonzero(state_.wall_stretch[i * s + w])) wall_active_[i] |= 1u << w;
+  wall_active_.resize(n);
+  first_partner_.assign(n, no_partner);
+  const bool listed = nl.row_start.size() == n + 1;  // a scene without particle contacts has no list
+  const std::size_t chunks = team_->size() > 1 ? chunks_per_thread * team_->size() : 1;
+  auto nonzero = [](const Vec3& v) { return v.x != 0.0 || v.y != 0.0 || v.z != 0.0; };
+  team_->for_each_block(chunks, [&](std::size_t c) {
+    const std::size_t first = n * c / chunks, last = n * (c + 1) / chunks;
+    for (std::size_t i = first; i < last; ++i) {
+      const std::uint32_t row_end = listed ? nl.row_start[i + 1] : 0;
+      for (std::uint32_t q = listed ? nl.row_start[i] : 0; q < row_end; ++q) {
+        const std::uint32_t j = nl.partner[q];
+        const double mi = p.mass[i], mj = p.mass[j];
+        pair_sqrt_m_eff_[q] = std::sqrt(mi * mj / (mi + mj));
+        pair_inv_diameter_[q] = 0.5 / std::min(p.radius[i], p.radius[j]);
+        pair_active_[q] = nonzero(nl.stretch[q]) ? 1 : 0;
+        pair_force_[q] = PairForce{};
+        if (nl.column_pair[nl.column_start[j]] == q) first_partner_[j] = static_cast<std::uint32_t>(i);
+      }
+      sqrt_mass_[i] = std::sqrt(p.mass[i]);
+      std::uint32_t touching = 0;
+      for (std::size_t w = 0; w < s; ++w) {
+        if (nonzero(state_.wall_stretch[i * s + w])) touching |= 1u << w;
+      }
+      wall_active_[i] = touching;
     }
-  }
+  });
   split_blocks();
 }
 

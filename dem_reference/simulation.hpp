@@ -230,6 +230,8 @@ class Simulation {
   std::vector<double> segment_seconds_, segment_work_, segment_pace_;
   long long steps_since_split_ = 0;
   static constexpr long long rebalance_steps = 500;
+  // Chunks of rows per thread in the per-pair set-up after a build (as in the build itself).
+  static constexpr std::size_t chunks_per_thread = 4;
   static constexpr double pace_window_s = 0.02;
 
   std::vector<PlaneWall> walls_;
@@ -314,6 +316,9 @@ class Simulation {
   aligned_vector<Vec3> reaction_force_, reaction_torque_;
   // The own forces of the blocks that wait for another thread's reactions (block_shared_).
   aligned_vector<Vec3> shared_force_, shared_torque_;
+  // Per particle: the lowest particle whose row lists it (no_partner if none), set at each build.
+  std::vector<std::uint32_t> first_partner_;
+  static constexpr std::uint32_t no_partner = std::numeric_limits<std::uint32_t>::max();
   std::vector<std::uint8_t> gathers_reactions_;  // per particle: a first partner in an earlier thread's run
   std::vector<std::uint8_t> block_shared_;       // per block: holds such a particle
   std::unique_ptr<WorkerTeam> team_;
