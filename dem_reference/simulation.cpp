@@ -54,6 +54,8 @@ Simulation::Simulation(Particles particles, std::vector<PlaneWall> walls, std::o
   size_particle_arrays();
   team_ = std::make_unique<WorkerTeam>(std::max(1u, settings_.threads));
   for (std::size_t k = 0; k < team_->size(); ++k) scratch_.push_back(std::make_unique<ContactScratch>());
+  claims_ = std::make_unique<RunClaim[]>(team_->size());
+  takeovers_.resize(team_->size());
   removes_departed_ = plate_.has_value() && walls_.empty();
   if (plate_) plate_secant_ = std::sqrt(1.0 + std::pow(plate_->steepest_slope(), 2));
   state_.skin = settings_.skin;
@@ -296,11 +298,18 @@ void Simulation::split_blocks() {
     cost[b] = block_work(b) * (cost[b] > 0.0 ? cost[b] : 1.0);
     total += cost[b];
   }
+  // The share of the work before the end of run k: k / threads, or with uneven_runs a tenth for
+  // the first run and the rest in equal parts.
+  constexpr double uneven_first_share = 0.1;
+  auto share_before = [&](std::size_t k) {
+    if (!settings_.uneven_runs) return static_cast<double>(k) / static_cast<double>(threads);
+    return uneven_first_share + (1.0 - uneven_first_share) * static_cast<double>(k - 1) / static_cast<double>(threads - 1);
+  };
   segments_.assign(1, 0);
   double done = 0.0;
   for (std::size_t b = 0; b < blocks && segments_.size() < threads; ++b) {
     done += cost[b];
-    if (done >= total * static_cast<double>(segments_.size()) / static_cast<double>(threads)) segments_.push_back(b + 1);
+    if (done >= total * share_before(segments_.size())) segments_.push_back(b + 1);
   }
   while (segments_.size() <= threads) segments_.push_back(blocks);
   steps_since_split_ = 0;
@@ -390,17 +399,25 @@ void Simulation::sync_contact_flags() {
       wall_active_[i] = touching;
     }
   });
+  const std::size_t blocks = tallies_.size();
+  block_first_partner_.assign(blocks, no_partner);
+  block_reach_.assign(blocks, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t b = i / particles_per_block;
+    block_first_partner_[b] = std::min(block_first_partner_[b], first_partner_[i]);
+    if (listed && nl.row_start[i + 1] > nl.row_start[i]) block_reach_[b] = std::max(block_reach_[b], nl.partner[nl.row_start[i + 1] - 1]);
+  }
   split_blocks();
 }
 
 // The forces of one block in three passes: find the contacts that can act (scalar: a distance or
 // plane test each), evaluate them lane by lane (contact_batch.hpp), and add them up per particle in
 // the order found (walls, then pairs by partner).
-void Simulation::forces_on_block(std::size_t block, double spring_dt, ContactScratch& scratch) {
+void Simulation::forces_on_block(std::size_t block, double spring_dt, std::size_t scatter_end, ContactScratch& scratch) {
   BlockTally tally;
   const std::size_t end = block_end(block);
   for (std::size_t first = block * particles_per_block; first < end; first += particles_per_batch) {
-    forces_on_particles(first, std::min(end, first + particles_per_batch), spring_dt, scratch, tally);
+    forces_on_particles(first, std::min(end, first + particles_per_batch), spring_dt, scatter_end, scratch, tally);
   }
   tally.max_move2 = tallies_[block].max_move2;
   tally.displacements = tallies_[block].displacements;
@@ -411,8 +428,8 @@ void Simulation::forces_on_block(std::size_t block, double spring_dt, ContactScr
   tallies_[block] = tally;
 }
 
-void Simulation::forces_on_particles(std::size_t first, std::size_t last, double spring_dt, ContactScratch& scratch,
-                                     BlockTally& tally) {
+void Simulation::forces_on_particles(std::size_t first, std::size_t last, double spring_dt, std::size_t scatter_end,
+                                     ContactScratch& scratch, BlockTally& tally) {
   Particles& p = state_.particles;
   NeighbourList& nl = state_.neighbours;
   const double t = state_.time;
@@ -661,7 +678,7 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
       f += force;
       torque += ri * arm;
       const std::uint32_t j = partner[q];
-      if (gathers_reactions[j]) {
+      if (j >= scatter_end || gathers_reactions[j]) {
         pair_force[q] = {force, arm};
       } else {
         // Fused, as in the gather (finish_block): both ways round alike whatever the compiler
@@ -836,6 +853,102 @@ void Simulation::choose_reference_velocity() {
   reference_velocity_ = state_.particles.size() > 0 ? (1.0 / static_cast<double>(state_.particles.size())) * sum : Vec3{};
 }
 
+void Simulation::force_block(std::size_t block, double spring_dt, std::size_t scatter_end, bool drift_next,
+                             ContactScratch& scratch) {
+  forces_on_block(block, spring_dt, scatter_end, scratch);
+  if (!block_shared_[block]) {
+    finish_block(block, drift_next, scratch.force.data(), scratch.torque.data());
+  } else {
+    const auto at = static_cast<std::ptrdiff_t>(block * particles_per_block);
+    std::copy(scratch.force.begin(), scratch.force.end(), shared_force_.begin() + at);
+    std::copy(scratch.torque.begin(), scratch.torque.end(), shared_torque_.begin() + at);
+  }
+}
+
+namespace {
+
+constexpr std::uint64_t taken_bit = std::uint64_t{1} << 63;
+std::uint32_t next_block(std::uint64_t word) { return static_cast<std::uint32_t>(word); }
+std::uint32_t run_end(std::uint64_t word) { return static_cast<std::uint32_t>((word & ~taken_bit) >> 32); }
+
+}  // namespace
+
+double Simulation::force_run(std::size_t run, double spring_dt, bool drift_next) {
+  ContactScratch& scratch = *scratch_[run];
+  std::atomic<std::uint64_t>& claim = claims_[run].word;
+  double work = 0.0;
+  std::uint64_t word = claim.load(std::memory_order_acquire);
+  while (next_block(word) < run_end(word)) {
+    // The end read with the claim: a thief that has moved it has left this block's partners alone.
+    if (!claim.compare_exchange_weak(word, word + 1, std::memory_order_acq_rel, std::memory_order_acquire)) continue;
+    const std::size_t b = next_block(word);
+    force_block(b, spring_dt, std::min(state_.particles.size(), std::size_t{run_end(word)} * particles_per_block), drift_next, scratch);
+    work += block_work(b);
+    ++word;
+  }
+  const std::size_t runs = segments_.size() - 1;
+  for (std::size_t k = 1; k < runs; ++k) work += steal_blocks(run, (run + k) % runs, spring_dt, drift_next);
+  return work;
+}
+
+double Simulation::steal_blocks(std::size_t thief, std::size_t victim, double spring_dt, bool drift_next) {
+  std::atomic<std::uint64_t>& claim = claims_[victim].word;
+  std::uint64_t word = claim.load(std::memory_order_acquire);
+  std::uint32_t first = 0, end = 0;
+  for (;;) {
+    const std::uint32_t next = next_block(word);
+    end = run_end(word);
+    if ((word & taken_bit) != 0 || end < next + least_blocks_to_take) return 0.0;
+    // Beyond every partner of the blocks claimed so far (the one in hand included).
+    std::uint32_t reach = 0;
+    for (std::size_t b = segments_[victim]; b < next; ++b) reach = std::max(reach, block_reach_[b]);
+    const auto past_reach = static_cast<std::uint32_t>(next > segments_[victim] ? reach / particles_per_block + 1 : 0);
+    // The tests' uneven runs take from the earliest block allowed at every other step, where the
+    // reach decides.
+    const bool earliest = settings_.uneven_runs && state_.steps % 2 == 1;
+    first = std::max(earliest ? next : next + (end - next) / 2, past_reach);
+    if (first >= end) return 0.0;
+    const std::uint64_t taken = taken_bit | static_cast<std::uint64_t>(first) << 32 | next;
+    if (claim.compare_exchange_weak(word, taken, std::memory_order_acq_rel, std::memory_order_acquire)) break;
+  }
+  // The taken particles with a partner before `first` gather their reactions, and their blocks wait.
+  Takeover& taken = takeovers_[thief];
+  const std::uint32_t from = first * static_cast<std::uint32_t>(particles_per_block);
+  for (std::uint32_t b = first; b < end; ++b) {
+    if (block_first_partner_[b] >= from) continue;
+    for (std::size_t j = b * particles_per_block; j < block_end(b); ++j) {
+      if (first_partner_[j] < from && !gathers_reactions_[j]) {
+        gathers_reactions_[j] = 1;
+        taken.gathering.push_back(static_cast<std::uint32_t>(j));
+      }
+    }
+    if (!block_shared_[b]) {
+      block_shared_[b] = 1;
+      taken.shared.push_back(b);
+    }
+  }
+  ++taken.count;
+  ContactScratch& scratch = *scratch_[thief];
+  const std::size_t scatter_end = std::min(state_.particles.size(), std::size_t{end} * particles_per_block);
+  double work = 0.0;
+  for (std::uint32_t b = first; b < end; ++b) {
+    force_block(b, spring_dt, scatter_end, drift_next, scratch);
+    work += block_work(b);
+  }
+  return work;
+}
+
+void Simulation::set_uneven_runs(bool on) {
+  settings_.uneven_runs = on;
+  split_blocks();
+}
+
+long long Simulation::steals() const {
+  long long count = 0;
+  for (const Takeover& taken : takeovers_) count += taken.count;
+  return count;
+}
+
 void Simulation::compute_forces(double spring_dt, bool drift_next) {
   const double t = state_.time;
   gravity_now_ = effective_gravity(t);
@@ -857,19 +970,17 @@ void Simulation::compute_forces(double spring_dt, bool drift_next) {
   largest_move_ = std::sqrt(max_move2);
   if (drift_next) choose_reference_velocity();
   choose_wall_scan(spring_dt);
+  const std::size_t runs = segments_.size() - 1;
+  for (std::size_t r = 0; r < runs; ++r) {
+    claims_[r].word.store(static_cast<std::uint64_t>(segments_[r + 1]) << 32 | segments_[r], std::memory_order_relaxed);
+  }
+  team_->for_each_block(runs, [&](std::size_t r) {
+    const auto start = std::chrono::steady_clock::now();
+    const double work = force_run(r, spring_dt, drift_next);
+    segment_seconds_[r] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    segment_work_[r] += work;
+  });
   bool any_shared = false;
-  for_each_block(
-      [&](std::size_t b, std::size_t thread) {
-        ContactScratch& scratch = *scratch_[thread];
-        forces_on_block(b, spring_dt, scratch);
-        if (!block_shared_[b]) {
-          finish_block(b, drift_next, scratch.force.data(), scratch.torque.data());
-        } else {
-          std::copy(scratch.force.begin(), scratch.force.end(), shared_force_.begin() + static_cast<std::ptrdiff_t>(b * particles_per_block));
-          std::copy(scratch.torque.begin(), scratch.torque.end(), shared_torque_.begin() + static_cast<std::ptrdiff_t>(b * particles_per_block));
-        }
-      },
-      true);
   for (const std::uint8_t shared : block_shared_) any_shared = any_shared || shared;
   if (any_shared) {
     for_each_block([&](std::size_t b) {
@@ -877,6 +988,12 @@ void Simulation::compute_forces(double spring_dt, bool drift_next) {
         finish_block(b, drift_next, shared_force_.data() + b * particles_per_block, shared_torque_.data() + b * particles_per_block);
       }
     });
+  }
+  for (Takeover& taken : takeovers_) {
+    for (const std::uint32_t j : taken.gathering) gathers_reactions_[j] = 0;
+    for (const std::uint32_t b : taken.shared) block_shared_[b] = 0;
+    taken.gathering.clear();
+    taken.shared.clear();
   }
   double max_overlap = 0.0, stored = 0.0;
   long long contacts = 0;

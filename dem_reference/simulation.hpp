@@ -39,6 +39,7 @@
 #include "dem_reference/particles.hpp"
 #include "dem_reference/plane_wall.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <limits>
 #include <memory>
@@ -60,6 +61,10 @@ struct EngineSettings {
   // (finish_rows.cpp); false: the scalar loop for every particle. The same trajectory bit for bit
   // either way (tested): a switch for that check, not a model choice.
   bool vector_rows = true;
+  // For the tests: the first thread's run of blocks cut to a tenth of the work, so that it finishes
+  // first and takes blocks from the others at almost every step (steal_blocks). The same
+  // trajectory either way: a switch for that check, not a model choice.
+  bool uneven_runs = false;
 };
 
 struct EnergyBudget {
@@ -114,6 +119,10 @@ class Simulation {
   // Whether this build has the rows of EngineSettings::vector_rows, and the switch itself.
   static bool has_vector_rows();
   void set_vector_rows(bool on) { settings_.vector_rows = on; }
+  // The switch EngineSettings::uneven_runs (the runs are cut again at once), and the number of
+  // runs of blocks taken over by another thread since the start (steal_blocks), for the tests.
+  void set_uneven_runs(bool on);
+  long long steals() const;
   const std::vector<PlaneWall>& walls() const { return walls_; }
   const std::optional<FlexiblePlate>& plate() const { return plate_; }
   EnergyBudget energy() const;
@@ -142,8 +151,17 @@ class Simulation {
   // and the drift of the next step (see finish_block).
   void compute_forces(double spring_dt, bool drift_next);
   struct ContactScratch;
-  void forces_on_block(std::size_t block, double spring_dt, ContactScratch& scratch);
-  void forces_on_particles(std::size_t first, std::size_t last, double spring_dt, ContactScratch& scratch, BlockTally& tally);
+  // Pairs whose second particle is at or beyond `scatter_end` leave their reaction in pair_force_
+  // (the particle belongs to another thread's blocks), as do those of a gathering particle.
+  void forces_on_block(std::size_t block, double spring_dt, std::size_t scatter_end, ContactScratch& scratch);
+  void forces_on_particles(std::size_t first, std::size_t last, double spring_dt, std::size_t scatter_end,
+                           ContactScratch& scratch, BlockTally& tally);
+  // forces_on_block, then finish_block, or for a shared block its own forces kept for the second pass.
+  void force_block(std::size_t block, double spring_dt, std::size_t scatter_end, bool drift_next, ContactScratch& scratch);
+  // Thread `run`'s part of the force pass: its own run of blocks, claimed one at a time, then what
+  // it can take over from the others' (steal_blocks). Returns the modelled work it did.
+  double force_run(std::size_t run, double spring_dt, bool drift_next);
+  double steal_blocks(std::size_t thief, std::size_t victim, double spring_dt, bool drift_next);
   // `own_force` and `own_torque` hold the block's forces from forces_on_block, by place in the block.
   void finish_block(std::size_t block, bool drift_next, const Vec3* own_force, const Vec3* own_torque);
   void kick_drift_block(std::size_t block);
@@ -196,13 +214,10 @@ class Simulation {
   void choose_wall_scan(double spring_dt);
   void split_blocks();
   // task(block) or task(block, thread); `thread` numbers the contiguous run of blocks, which one
-  // thread works through at a time (its scratch space). With `timed`, each run's time and its
-  // modelled work (after the task, which counts the block's contacts) are added to
-  // segment_seconds_ and segment_work_.
+  // thread works through at a time (its scratch space).
   template <class Task>
-  void for_each_block(const Task& task, bool timed = false) {
+  void for_each_block(const Task& task) {
     team_->for_each_block(segments_.size() - 1, [&](std::size_t t) {
-      const auto start = timed ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
       for (std::size_t b = segments_[t]; b < segments_[t + 1]; ++b) {
         if constexpr (std::is_invocable_v<Task, std::size_t, std::size_t>) {
           task(b, t);
@@ -210,16 +225,12 @@ class Simulation {
           task(b);
         }
       }
-      if (!timed) return;
-      double work = 0.0;
-      for (std::size_t b = segments_[t]; b < segments_[t + 1]; ++b) work += block_work(b);
-      segment_seconds_[t] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      segment_work_[t] += work;
     });
   }
   std::vector<std::size_t> segments_;  // thread t runs blocks [segments_[t], segments_[t + 1])
   // The runs are cut by a model of each block's work (split_blocks) times each run's measured pace
-  // (seconds per unit of modelled work). The pace is what the model misses, and on a virtual
+  // (seconds per unit of modelled work, each thread's time in the force pass over the work it did
+  // there, its own and what it took over). The pace is what the model misses, and on a virtual
   // machine also how fast each core is lent: one of this machine's two cores ran the same
   // one-thread job at 0.63 s and the other at 0.89 s, alone or together (docs/dem.md). It is
   // measured over pace_window_s of the busiest run's time, across list builds (the work is counted
@@ -319,8 +330,29 @@ class Simulation {
   // Per particle: the lowest particle whose row lists it (no_partner if none), set at each build.
   std::vector<std::uint32_t> first_partner_;
   static constexpr std::uint32_t no_partner = std::numeric_limits<std::uint32_t>::max();
+  std::vector<std::uint32_t> block_first_partner_;  // per block: the least first_partner_ of its particles
+  std::vector<std::uint32_t> block_reach_;          // per block: the last partner of its rows (0 if none)
   std::vector<std::uint8_t> gathers_reactions_;  // per particle: a first partner in an earlier thread's run
   std::vector<std::uint8_t> block_shared_;       // per block: holds such a particle
+  // A thread that has finished its run takes over the second half of what is left of another's (a
+  // core of this virtual machine is sometimes lent for a fraction of a step, and no cut made in
+  // advance can follow that). Each run's next block and end are one atomic word: the owner claims
+  // its blocks one at a time from the front, a thief moves the end back once per step. The end
+  // it takes is beyond every partner of the blocks the owner has claimed, so the owner has added no
+  // reaction to a taken particle; the owner leaves the reactions on taken particles in pair_force_
+  // from then on (scatter_end), and a taken particle with a partner left to the owner gathers them
+  // after the wait, in the same order as always: the same sums bit for bit. The flags set for the
+  // taken run are put back after the step.
+  struct alignas(64) RunClaim {
+    std::atomic<std::uint64_t> word{0};  // next block (low 32 bits), end (the next 31), taken (top bit)
+  };
+  std::unique_ptr<RunClaim[]> claims_;
+  struct Takeover {
+    std::vector<std::uint32_t> gathering, shared;  // particles and blocks flagged for this step
+    long long count = 0;
+  };
+  std::vector<Takeover> takeovers_;  // per thief
+  static constexpr std::uint32_t least_blocks_to_take = 4;
   std::unique_ptr<WorkerTeam> team_;
   std::vector<std::unique_ptr<ContactScratch>> scratch_;  // one per thread
 };

@@ -246,6 +246,41 @@ TEST_CASE("vector rows: the end of a step on AVX-512 rows equals the scalar loop
   CHECK(rows->energy().balance() == scalar->energy().balance());
 }
 
+TEST_CASE("taken-over blocks: a thread that takes another's blocks changes no bit", "[dem][threads]") {
+  // A poured bed like the vector-rows test's, three times as many beads (enough blocks for three
+  // runs), on 2 and 3 threads with the first thread's run cut to a tenth of the work: it finishes
+  // first at almost every step and takes over the second half of what is left of another run
+  // (steal_blocks). Positions, velocities and the energy budget must equal those of one thread bit
+  // for bit.
+  Scene s;
+  s.t_end = 1.0;
+  s.material = {2500.0, 0.7, 0.5, 0.3, std::nullopt, 0.05, 0.5};
+  s.fill = FillSpec{1200, 0.5e-3, 0.05e-3, 2.0, {0, 0, 0}, {6e-3, 6e-3, 12e-3}, {}, 0.5, 0.02, 7};
+  s.box = BoxSpec{{0, 0, 0}, {6e-3, 6e-3, 12e-3}, false, {}, false};
+  DerivedParameters d;
+  auto one = build_simulation(s, 1, &d);
+  const long long steps = std::llround(6e-3 / d.time_step);
+  one->advance(steps);
+  for (const unsigned threads : {2u, 3u}) {
+    auto uneven = build_simulation(s, threads, &d);
+    uneven->set_uneven_runs(true);
+    uneven->advance(steps);
+    const Particles &a = uneven->particles(), &b = one->particles();
+    REQUIRE(a.size() == b.size());
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const bool same = a.x[i] == b.x[i] && a.y[i] == b.y[i] && a.z[i] == b.z[i] && a.vx[i] == b.vx[i] &&
+                        a.vy[i] == b.vy[i] && a.vz[i] == b.vz[i] && a.wx[i] == b.wx[i] && a.wy[i] == b.wy[i] &&
+                        a.wz[i] == b.wz[i];
+      if (!same) ++differing;
+    }
+    INFO(threads << " threads, " << steps << " steps, " << uneven->steals() << " runs taken over");
+    CHECK(uneven->steals() > steps / 10);
+    CHECK(differing == 0);
+    CHECK(uneven->energy().balance() == one->energy().balance());
+  }
+}
+
 TEST_CASE("angle of repose: the flank fit recovers the slopes of a constructed heap", "[dem][validation]") {
   // A heap along x with flanks of 15 and 25 degrees, peak at x = 30 mm, 6 mm high: beads at random
   // x, each column of beads topped at the surface height over its own x.
