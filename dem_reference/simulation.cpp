@@ -468,6 +468,11 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
   constexpr double bound_margin = 1.0 + 1e-9;   // for the rounding of the bounds against |v_i - v_j|_1
   constexpr double rounding_share = 1e-10;      // of a speed or squared length: far above its rounding
   constexpr std::size_t wall_prefetch_distance = 8;
+  // A particle's record is first read in a step as a listed partner, up to a few hundred places
+  // before its own turn (the span of the neighbouring cells in the cell order), further ahead
+  // than the hardware streams the records; its position line is fetched that far ahead (flight
+  // 1.012, pressed bed 1.008 on one core; 32 and 96 places had given 1.008 and 1.005, docs/dem.md).
+  constexpr std::size_t record_prefetch_distance = 256;
   const double pair_reach = spring_dt * bound_margin * std::min(speed_bound_, relative_speed_bound_);
   const double* const relative_speed = relative_speed_.data();
   const std::uint32_t all_walls = walls_.empty() ? 0u : ~0u >> (32 - walls_.size());
@@ -476,6 +481,7 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
   // their load drew a tenth of the pressed bed's samples (perf; 1.03 times faster with it).
   const std::size_t prefetch_end = state_.particles.size();
   for (std::size_t i = first; i < last; ++i) {
+    if (i + record_prefetch_distance < prefetch_end) __builtin_prefetch(&packed[i + record_prefetch_distance].at);
     if (i + wall_prefetch_distance < prefetch_end) {
       const std::size_t ahead = i + wall_prefetch_distance;
       for (std::uint32_t bits = wall_active[ahead]; bits != 0; bits &= bits - 1) {
