@@ -29,6 +29,32 @@
 using namespace nvs;
 using namespace nvs::dem;
 
+namespace {
+
+// The particles whose position, velocity or angular velocity differ in any bit between two runs.
+std::size_t differing_particles(const Particles& a, const Particles& b) {
+  std::size_t differing = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const bool same = a.x[i] == b.x[i] && a.y[i] == b.y[i] && a.z[i] == b.z[i] && a.vx[i] == b.vx[i] &&
+                      a.vy[i] == b.vy[i] && a.vz[i] == b.vz[i] && a.wx[i] == b.wx[i] && a.wy[i] == b.wy[i] &&
+                      a.wz[i] == b.wz[i];
+    if (!same) ++differing;
+  }
+  return differing;
+}
+
+// Beads of 0.5 mm poured into a closed box of width x width x 2 width with friction and damping.
+Scene poured_bed(std::size_t beads, double width) {
+  Scene s;
+  s.t_end = 1.0;
+  s.material = {2500.0, 0.7, 0.5, 0.3, std::nullopt, 0.05, 0.5};
+  s.fill = FillSpec{beads, 0.5e-3, 0.05e-3, 2.0, {0, 0, 0}, {width, width, 2.0 * width}, {}, 0.5, 0.02, 7};
+  s.box = BoxSpec{{0, 0, 0}, {width, width, 2.0 * width}, false, {}, false};
+  return s;
+}
+
+}  // namespace
+
 TEST_CASE("restitution convention: the damped oscillator rebounds with e_n", "[dem][contact]") {
   // A linear oscillator with damping ratio zeta rebounds after half a damped period with
   // e = exp(-pi zeta / sqrt(1 - zeta^2)); the convention's eta_n = 2 sqrt(m k) beta has zeta = beta.
@@ -172,11 +198,7 @@ TEST_CASE("adaptive skin: thinner lists in a settled bed, the same motion as the
   // that came within contact while missing from a list would change the motion far beyond the
   // rounding, which the different particle order changes.
   auto scene = [](bool adaptive) {
-    Scene s;
-    s.t_end = 1.0;
-    s.material = {2500.0, 0.7, 0.5, 0.3, std::nullopt, 0.05, 0.5};
-    s.fill = FillSpec{400, 0.5e-3, 0.05e-3, 2.0, {0, 0, 0}, {4e-3, 4e-3, 8e-3}, {}, 0.5, 0.02, 7};
-    s.box = BoxSpec{{0, 0, 0}, {4e-3, 4e-3, 8e-3}, false, {}, false};
+    Scene s = poured_bed(400, 4e-3);
     s.adaptive_skin = adaptive;
     return s;
   };
@@ -218,11 +240,7 @@ TEST_CASE("vector rows: the end of a step on AVX-512 rows equals the scalar loop
   if (!Simulation::has_vector_rows()) {
     WARN("this build has no AVX-512 rows: both runs take the scalar loop");
   }
-  Scene s;
-  s.t_end = 1.0;
-  s.material = {2500.0, 0.7, 0.5, 0.3, std::nullopt, 0.05, 0.5};
-  s.fill = FillSpec{400, 0.5e-3, 0.05e-3, 2.0, {0, 0, 0}, {4e-3, 4e-3, 8e-3}, {}, 0.5, 0.02, 7};
-  s.box = BoxSpec{{0, 0, 0}, {4e-3, 4e-3, 8e-3}, false, {}, false};
+  const Scene s = poured_bed(400, 4e-3);
   DerivedParameters d;
   auto rows = build_simulation(s, 2, &d);
   auto scalar = build_simulation(s, 2, &d);
@@ -231,15 +249,8 @@ TEST_CASE("vector rows: the end of a step on AVX-512 rows equals the scalar loop
   const long long steps = std::llround(6e-3 / d.time_step);
   rows->advance(steps);
   scalar->advance(steps);
-  const Particles &a = rows->particles(), &b = scalar->particles();
-  REQUIRE(a.size() == b.size());
-  std::size_t differing = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    const bool same = a.x[i] == b.x[i] && a.y[i] == b.y[i] && a.z[i] == b.z[i] && a.vx[i] == b.vx[i] &&
-                      a.vy[i] == b.vy[i] && a.vz[i] == b.vz[i] && a.wx[i] == b.wx[i] && a.wy[i] == b.wy[i] &&
-                      a.wz[i] == b.wz[i];
-    if (!same) ++differing;
-  }
+  REQUIRE(rows->particles().size() == scalar->particles().size());
+  const std::size_t differing = differing_particles(rows->particles(), scalar->particles());
   INFO(steps << " steps, " << rows->energy().dissipated << " J dissipated");
   CHECK(rows->energy().dissipated > 0.0);
   CHECK(differing == 0);
@@ -252,11 +263,7 @@ TEST_CASE("taken-over blocks: a thread that takes another's blocks changes no bi
   // first at almost every step and takes over the second half of what is left of another run
   // (steal_blocks). Positions, velocities and the energy budget must equal those of one thread bit
   // for bit.
-  Scene s;
-  s.t_end = 1.0;
-  s.material = {2500.0, 0.7, 0.5, 0.3, std::nullopt, 0.05, 0.5};
-  s.fill = FillSpec{1200, 0.5e-3, 0.05e-3, 2.0, {0, 0, 0}, {6e-3, 6e-3, 12e-3}, {}, 0.5, 0.02, 7};
-  s.box = BoxSpec{{0, 0, 0}, {6e-3, 6e-3, 12e-3}, false, {}, false};
+  const Scene s = poured_bed(1200, 6e-3);
   DerivedParameters d;
   auto one = build_simulation(s, 1, &d);
   const long long steps = std::llround(6e-3 / d.time_step);
@@ -265,15 +272,8 @@ TEST_CASE("taken-over blocks: a thread that takes another's blocks changes no bi
     auto uneven = build_simulation(s, threads, &d);
     uneven->set_uneven_runs(true);
     uneven->advance(steps);
-    const Particles &a = uneven->particles(), &b = one->particles();
-    REQUIRE(a.size() == b.size());
-    std::size_t differing = 0;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      const bool same = a.x[i] == b.x[i] && a.y[i] == b.y[i] && a.z[i] == b.z[i] && a.vx[i] == b.vx[i] &&
-                        a.vy[i] == b.vy[i] && a.vz[i] == b.vz[i] && a.wx[i] == b.wx[i] && a.wy[i] == b.wy[i] &&
-                        a.wz[i] == b.wz[i];
-      if (!same) ++differing;
-    }
+    REQUIRE(uneven->particles().size() == one->particles().size());
+    const std::size_t differing = differing_particles(uneven->particles(), one->particles());
     INFO(threads << " threads, " << steps << " steps, " << uneven->steals() << " runs taken over");
     CHECK(uneven->steals() > steps / 10);
     CHECK(differing == 0);
