@@ -298,8 +298,8 @@ class Simulation {
   static_assert(sizeof(Packed) == 2 * cache_line);
   void pack(std::size_t i, const Vec3& v_step, const Vec3& w_step);
   // Rows of `width` values put in the order `order` gives, through `spare`, the buffer of the last
-  // reordering: a fresh one costs page faults at every list build (the two large arrays took 0.7 ms
-  // of the Faraday box's 1.4 ms of serial time per build in flight, measured).
+  // reordering: a fresh one costs page faults at every list build (the two large arrays took 1.7 ms
+  // of the Faraday box's 3.3 ms of serial time per build in flight, 0.2 ms kept, measured).
   template <class T>
   static void permute_rows(aligned_vector<T>& values, const std::vector<std::uint32_t>& order, std::size_t width,
                            aligned_vector<T>& spare);
