@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <chrono>
 #include <cmath>
 
 namespace nvs::dem {
@@ -167,8 +168,7 @@ void Simulation::keep_particles(const std::vector<std::uint32_t>& order) {
   permute_rows(state_.wall_stretch, order, surface_count(), wall_stretch_spare_);
   state_.particles.permute(order);
   permute_rows(packed_, order, 1, packed_spare_);
-  aligned_vector<double> relative_speed;
-  permute_rows(relative_speed_, order, 1, relative_speed);
+  permute_rows(relative_speed_, order, 1, relative_speed_spare_);
   size_particle_arrays();
 }
 

@@ -40,7 +40,6 @@
 #include "dem_reference/plane_wall.hpp"
 
 #include <atomic>
-#include <chrono>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -305,6 +304,7 @@ class Simulation {
                            aligned_vector<T>& spare);
   aligned_vector<Packed> packed_, packed_spare_;
   aligned_vector<Vec3> wall_stretch_spare_;
+  aligned_vector<double> relative_speed_spare_;
   // Between the steps of a call to advance the packed records hold the positions and half-step
   // velocities, and Particles' x, v and w are left behind (two streams fewer of each in the
   // per-particle loops); sync_particles brings them up to date where they are read (the
