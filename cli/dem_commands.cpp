@@ -21,7 +21,7 @@ namespace {
 nlohmann::json energy_json(const dem::EnergyBudget& e) {
   return {{"kinetic_translational", e.kinetic_translational}, {"kinetic_rotational", e.kinetic_rotational},
           {"potential", e.potential}, {"stored", e.stored}, {"dissipated", e.dissipated},
-          {"boundary_work", e.boundary_work}, {"removed", e.removed}, {"balance", e.balance()}};
+          {"boundary_work", e.boundary_work}, {"removed", e.removed}, {"gas_work", e.gas_work}, {"balance", e.balance()}};
 }
 
 struct RunArgs {
@@ -55,6 +55,14 @@ void run_verb(const RunArgs& a, CLI::App* verb) {
                    {"k_t", dem::tangential_stiffness(r.parameters.contact)}, {"skin", r.parameters.skin},
                    {"adaptive_skin", scene.adaptive_skin}, {"last_skin", r.last_skin},
                    {"energy_start", energy_json(r.energy_start)}, {"energy_end", energy_json(r.energy_end)}};
+  if (r.gas) {
+    const double gas_seconds = r.gas->mapping_seconds + r.gas->explicit_seconds + r.gas->pressure_seconds;
+    j["gas"] = {{"steps", r.gas->steps}, {"seconds", gas_seconds}, {"mapping_seconds", r.gas->mapping_seconds},
+                {"explicit_seconds", r.gas->explicit_seconds}, {"pressure_seconds", r.gas->pressure_seconds},
+                {"newton_iterations", r.gas->newton_iterations}, {"cg_iterations", r.gas->cg_iterations},
+                {"largest_relative_deficit", r.gas->largest_deficit},
+                {"share_of_stepping", r.stepping_time_s > 0.0 ? gas_seconds / r.stepping_time_s : 0.0}};
+  }
   write_json_atomically(std::filesystem::path(a.out) / "summary.json", j);
   if (scene.plate) {
     const auto uniform = dem::uniform_plate_pattern();

@@ -1,9 +1,14 @@
+# The gas phase (its own library: it knows nothing of particles, and it is built without
+# -march=native, so that Eigen's templates agree with every other user of Eigen in the build).
+add_subdirectory(gas)
+
 add_library(nvs_dem_reference
   contact_parameters.cpp particles.cpp plane_wall.cpp flexible_plate.cpp neighbour_list.cpp simulation.cpp finish_rows.cpp
-  scene.cpp scene_file.cpp vtk_output.cpp checkpoint.cpp scene_run.cpp lammps_export.cpp plate_pattern.cpp)
+  scene.cpp scene_file.cpp vtk_output.cpp checkpoint.cpp scene_run.cpp lammps_export.cpp plate_pattern.cpp
+  coupling/drag_closures.cpp coupling/lattice_weights.cpp coupling/gas_coupling.cpp scene_gas.cpp)
 add_library(nvs::dem_reference ALIAS nvs_dem_reference)
 target_include_directories(nvs_dem_reference PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(nvs_dem_reference PUBLIC nvs::common PRIVATE nvs::plate_mechanics tomlplusplus::tomlplusplus nvs_warnings)
+target_link_libraries(nvs_dem_reference PUBLIC nvs::common nvs::gas PRIVATE nvs::plate_mechanics tomlplusplus::tomlplusplus nvs_warnings)
 # The force loop is the engine's cost: built for the machine it runs on (AVX2/AVX-512 and FMA where
 # there are) unless NVS_PORTABLE is set.
 option(NVS_PORTABLE "build the DEM engine for a generic x86-64 (no -march=native)" OFF)

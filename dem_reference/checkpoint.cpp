@@ -15,8 +15,10 @@ namespace {
 
 constexpr char magic[8] = {'N', 'V', 'S', 'D', 'E', 'M', 'C', 'K'};
 // Format 3 adds the particles removed beyond the plate's rim (count and energy); format 2, which
-// lacks them, is read as having removed none.
-constexpr std::uint32_t format_version = 3;
+// lacks them, is read as having removed none. Format 4 adds the force field (the gas): a flag, the
+// work it did, its force on each particle and its own state; a checkpoint without one restarts a
+// scene with gas from a gas at rest (the vacuum-settled bed of faraday_box_settle.toml).
+constexpr std::uint32_t format_version = 4;
 constexpr std::uint32_t oldest_readable_format = 2;
 
 class Writer {
@@ -100,6 +102,13 @@ void write_checkpoint(const std::filesystem::path& path, const Simulation& sim) 
   w.value(static_cast<std::uint8_t>(s.forces_ready));
   w.value(s.removed_energy);
   w.value(s.removed_particles);
+  const ParticleForceField* field = sim.force_field();
+  w.value(static_cast<std::uint8_t>(field != nullptr));
+  if (field) {
+    w.value(s.gas_work);
+    w.array(s.field_force);
+    w.array(field->saved_state());
+  }
   write_file_atomically(path, w.bytes_);
 }
 
@@ -142,8 +151,17 @@ void restore_checkpoint(const std::filesystem::path& path, Simulation& sim) {
     s.removed_energy = r.value<double>();
     s.removed_particles = r.value<long long>();
   }
+  std::vector<double> field_state;
+  const bool has_field = version >= 4 && r.value<std::uint8_t>() != 0;
+  if (has_field) {
+    s.gas_work = r.value<double>();
+    s.field_force = r.array<Vec3>();
+    field_state = r.array<double>();
+  }
   if (!r.at_end()) r.fail("trailing bytes");
+  if (has_field && !sim.force_field()) r.fail("holds a gas; the scene has none");
   sim.restore(std::move(s));
+  if (has_field) sim.force_field()->restore_state(field_state);
 }
 
 }  // namespace nvs::dem

@@ -1,5 +1,7 @@
 #include "dem_reference/scene.hpp"
 
+#include "dem_reference/scene_gas.hpp"
+
 #include "common/error.hpp"
 #include "common/number_format.hpp"
 #include "common/random_streams.hpp"
@@ -154,7 +156,9 @@ std::unique_ptr<Simulation> build_simulation(const Scene& s, unsigned threads, D
       plate->bending = self_weight_bending(body, g, bending_relative_cutoff);
     }
   }
-  return std::make_unique<Simulation>(std::move(particles), std::move(walls), std::move(plate), d.contact, settings);
+  auto simulation = std::make_unique<Simulation>(std::move(particles), std::move(walls), std::move(plate), d.contact, settings);
+  if (s.gas) simulation->set_force_field(build_gas_coupling(s, d.time_step));
+  return simulation;
 }
 
 }  // namespace nvs::dem

@@ -9,6 +9,7 @@
 #include "dem_reference/simulation.hpp"
 #include "dem_reference/vec3.hpp"
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -72,6 +73,32 @@ struct PlateSpec {
   std::string material = "steel";
 };
 
+// The gas phase of the GD-CFD engine (thesis chapter 2; docs/gas.md): the `[gas]` table of a scene.
+// Its grid covers the scene's box (the domain of the gas), cut into `cells` per axis or into cells
+// of size `cell_size` that must divide the box. Without a [gas] table the scene is in vacuum and
+// no grid is allocated.
+struct GasSideSpec {
+  std::string kind = "no-slip";  // no-slip, free-slip, periodic, inflow, pressure
+  Vec3 velocity;                 // inflow: m/s
+  std::optional<double> pressure;  // pressure: Pa (default: the gas's pressure)
+};
+
+struct GasSpec {
+  std::array<int, 3> cells{0, 0, 0};   // cells per axis (from `cells`, or from `cell_size`)
+  double viscosity = 1.8e-5;           // Pa s
+  double molar_mass = 0.029;           // kg/mol
+  double temperature = 293.0;          // K
+  double pressure = 101325.0;          // Pa, initial and reference
+  std::string closure = "beetstra";    // stokes, schiller-naumann, ergun-wen-yu, beetstra
+  std::string coupling = "two-way";    // two-way, one-way
+  double one_way_period = 0.0;         // s: one-way coupling replays one cycle of this length (default: the box's or plate's period)
+  std::optional<double> time_step;     // s; a whole multiple of the particle step (default: 50 particle steps)
+  std::optional<long long> steps_per_gas_step;  // the same given as a count (at most one of the two)
+  std::array<GasSideSpec, 6> sides;    // x-, x+, y-, y+, z-, z+ (table [gas.sides], keys x_low, x_high, ...)
+  double newton_tolerance = 1e-13;     // relative mass deficit per cell and step
+  double cg_tolerance = 1e-9;
+};
+
 struct OutputSpec {
   double snapshot_every = 0.0;    // s; 0: first and last only
   double energy_every = 0.0;      // s; 0: every snapshot_every (or 100 rows per run)
@@ -95,6 +122,7 @@ struct Scene {
   std::vector<PlaneSpec> planes;
   std::optional<BoxSpec> box;
   std::optional<PlateSpec> plate;
+  std::optional<GasSpec> gas;
   OutputSpec output;
 };
 

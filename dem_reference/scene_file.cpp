@@ -5,7 +5,9 @@
 
 #include <toml++/toml.h>
 
+#include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <set>
 #include <string>
@@ -103,6 +105,45 @@ class TableReader {
     return {c[0], c[1], c[2]};
   }
 
+  // An optional integer: nullopt when absent.
+  std::optional<long long> optional_integer(const std::string& key, long long minimum) {
+    if (!table_.get(key)) {
+      seen_.insert(key);
+      return std::nullopt;
+    }
+    return integer(key, std::nullopt, minimum);
+  }
+
+  // An array of three integers, each at least `minimum` and at most INT_MAX.
+  std::array<int, 3> integer_triple(const std::string& key, int minimum) {
+    const toml::node* node = find(key);
+    if (!node) fail(nullptr, key, "missing (an array of three integers is required)");
+    const toml::array* a = node->as_array();
+    if (!a || a->size() != 3) fail(node, key, "expected an array of three integers");
+    std::array<int, 3> out{};
+    for (std::size_t k = 0; k < 3; ++k) {
+      const toml::node& e = *a->get(k);
+      if (!e.is_integer()) fail(&e, key, "expected an array of three integers");
+      const long long v = *e.value<long long>();
+      const std::string which = "component " + std::to_string(k + 1) + " is " + std::to_string(v);
+      if (v < minimum) fail(&e, key, which + ": must be at least " + std::to_string(minimum));
+      if (v > std::numeric_limits<int>::max()) fail(&e, key, which + ": too large");
+      out[k] = static_cast<int>(v);
+    }
+    return out;
+  }
+
+  // An array of three positive numbers.
+  Vec3 positive_vector(const std::string& key) {
+    const Vec3 v = vector(key, std::nullopt);
+    const toml::array& a = *table_.get(key)->as_array();
+    const double c[3] = {v.x, v.y, v.z};
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (c[k] <= 0.0) fail(a.get(k), key, "component " + std::to_string(k + 1) + " is " + format_double(c[k]) + ": must be positive");
+    }
+    return v;
+  }
+
   // A lattice spacing: one number for every axis or an array of three; 0 when absent.
   Vec3 spacing(const std::string& key) {
     const toml::node* node = table_.get(key);
@@ -132,6 +173,12 @@ class TableReader {
     if (!a || !a->is_array_of_tables()) fail(node, key, "expected an array of tables [[" + prefix_ + key + "]]");
     for (const auto& e : *a) out.push_back(e.as_table());
     return out;
+  }
+
+  // An error about the table as a whole: `FILE:LINE: table [prefix]: reason`.
+  [[noreturn]] void fail_table(const std::string& reason) const {
+    const std::string name = prefix_.empty() ? std::string("(top level)") : "[" + prefix_.substr(0, prefix_.size() - 1) + "]";
+    throw InputError(file_ + ":" + std::to_string(table_.source().begin.line) + ": table " + name + ": " + reason);
   }
 
   void reject_unknown_keys() const {
@@ -188,6 +235,94 @@ void read_fill(TableReader& r, FillSpec& f) {
   f.seed = static_cast<std::uint64_t>(r.integer("seed", 1, 0));
   if (f.upper.x <= f.lower.x || f.upper.y <= f.lower.y || f.upper.z <= f.lower.z) {
     r.fail(nullptr, "upper", "must exceed 'lower' in every component");
+  }
+}
+
+// The sides of the gas grid, in GasSpec::sides order (x-, x+, y-, y+, z-, z+).
+constexpr std::array<const char*, 6> gas_side_keys{"x_low", "x_high", "y_low", "y_high", "z_low", "z_high"};
+
+GasSideSpec read_gas_side(TableReader& r) {
+  GasSideSpec side;
+  side.kind = r.text("kind", side.kind, {"no-slip", "free-slip", "periodic", "inflow", "pressure"});
+  if (side.kind == "inflow") {
+    side.velocity = r.vector("velocity", Vec3{});
+  } else if (const toml::node* node = r.find("velocity")) {
+    r.fail(node, "velocity", "only an inflow side takes a velocity (this side is " + side.kind + ")");
+  }
+  if (side.kind == "pressure") {
+    side.pressure = r.optional_number("pressure", Range::positive);
+  } else if (const toml::node* node = r.find("pressure")) {
+    r.fail(node, "pressure", "only a pressure side takes a pressure (this side is " + side.kind + ")");
+  }
+  return side;
+}
+
+// The [gas] table. Its grid fills the scene's box, which must therefore be there.
+void read_gas(TableReader& r, const std::optional<BoxSpec>& box, GasSpec& g) {
+  if (!box) r.fail_table("the gas needs a [box] to fill");
+  const toml::node* cells = r.find("cells");
+  const toml::node* cell_size = r.find("cell_size");
+  if (cells && cell_size) r.fail(cell_size, "cell_size", "give either 'cells' or 'cell_size', not both");
+  if (!cells && !cell_size) r.fail(nullptr, "cells", "missing (give 'cells' = [nx, ny, nz] or 'cell_size' = [dx, dy, dz])");
+  if (cells) {
+    g.cells = r.integer_triple("cells", 1);
+  } else {
+    const Vec3 size = r.positive_vector("cell_size");
+    const Vec3 length = box->upper - box->lower;
+    const double lengths[3] = {length.x, length.y, length.z}, sizes[3] = {size.x, size.y, size.z};
+    const char* axes[3] = {"x", "y", "z"};
+    for (std::size_t k = 0; k < 3; ++k) {
+      const double ratio = lengths[k] / sizes[k];
+      const double whole = std::round(ratio);
+      const std::string what = std::string("axis ") + axes[k] + ": the box's length " + format_double(lengths[k]) +
+                               " m over the cell size " + format_double(sizes[k]) + " m is " + format_double(ratio);
+      if (whole < 1.0 || std::abs(ratio - whole) > 1e-9 * ratio) {
+        r.fail(cell_size, "cell_size", what + ", not a whole number of cells (at least 1)");
+      }
+      if (whole > static_cast<double>(std::numeric_limits<int>::max())) r.fail(cell_size, "cell_size", what + " cells: too many");
+      g.cells[k] = static_cast<int>(whole);
+    }
+  }
+  g.viscosity = r.number("viscosity", g.viscosity, Range::positive);
+  g.molar_mass = r.number("molar_mass", g.molar_mass, Range::positive);
+  g.temperature = r.number("temperature", g.temperature, Range::positive);
+  g.pressure = r.number("pressure", g.pressure, Range::positive);
+  g.closure = r.text("closure", g.closure, {"stokes", "schiller-naumann", "ergun-wen-yu", "beetstra"});
+  g.coupling = r.text("coupling", g.coupling, {"two-way", "one-way"});
+  if (g.coupling == "one-way") {
+    g.one_way_period = r.number("one_way_period", g.one_way_period, Range::positive);
+  } else if (const toml::node* node = r.find("one_way_period")) {
+    r.fail(node, "one_way_period", "only one-way coupling takes a period (this gas is " + g.coupling + ")");
+  }
+  g.time_step = r.optional_number("time_step", Range::positive);
+  g.steps_per_gas_step = r.optional_integer("steps_per_gas_step", 1);
+  if (g.time_step && g.steps_per_gas_step) {
+    r.fail(r.find("steps_per_gas_step"), "steps_per_gas_step", "give either 'time_step' or 'steps_per_gas_step', not both");
+  }
+  g.newton_tolerance = r.number("newton_tolerance", g.newton_tolerance, Range::positive);
+  g.cg_tolerance = r.number("cg_tolerance", g.cg_tolerance, Range::positive);
+  if (const toml::table* t = r.table("sides")) {
+    TableReader sides(*t, r.file(), "gas.sides.");
+    std::array<const toml::node*, 6> nodes{};
+    for (std::size_t k = 0; k < 6; ++k) {
+      const std::string key = gas_side_keys[k];
+      if (const toml::table* st = sides.table(key)) {
+        TableReader side(*st, r.file(), "gas.sides." + key + ".");
+        g.sides[k] = read_gas_side(side);
+        side.reject_unknown_keys();
+        nodes[k] = st;
+      }
+    }
+    sides.reject_unknown_keys();
+    for (std::size_t axis = 0; axis < 3; ++axis) {
+      const std::size_t low = 2 * axis, high = low + 1;
+      const bool low_periodic = g.sides[low].kind == "periodic", high_periodic = g.sides[high].kind == "periodic";
+      if (low_periodic == high_periodic) continue;
+      const std::size_t lone = low_periodic ? low : high, other = low_periodic ? high : low;
+      sides.fail(nodes[lone], gas_side_keys[lone],
+                 std::string("periodic sides come in pairs: ") + gas_side_keys[lone] + " is periodic but " +
+                     gas_side_keys[other] + " is " + g.sides[other].kind);
+    }
   }
 }
 
@@ -283,6 +418,12 @@ Scene load_scene(const std::filesystem::path& path) {
     s.output.energy_every = o.number("energy_every", 0.0, Range::non_negative);
     s.output.checkpoint_every = o.number("checkpoint_every", 0.0, Range::non_negative);
     o.reject_unknown_keys();
+  }
+  if (const toml::table* t = r.table("gas")) {
+    TableReader g(*t, file, "gas.");
+    s.gas.emplace();
+    read_gas(g, s.box, *s.gas);
+    g.reject_unknown_keys();
   }
   r.reject_unknown_keys();
   if (s.particles.empty() && !s.fill) throw InputError(file + ": the scene has no particles ([[particle]] or [fill])");

@@ -5,6 +5,8 @@
 #include "common/error.hpp"
 #include "common/number_format.hpp"
 #include "dem_reference/checkpoint.hpp"
+#include "dem_reference/coupling/gas_coupling.hpp"
+#include "dem_reference/gas/gas_vtk.hpp"
 #include "dem_reference/plate_pattern.hpp"
 #include "dem_reference/vtk_output.hpp"
 
@@ -28,7 +30,7 @@ void add_energy_row(CsvText& csv, const Simulation& sim) {
   const EnergyBudget e = sim.energy();
   csv << sim.time() << e.kinetic_translational << e.kinetic_rotational << e.potential << e.stored << e.dissipated
       << e.boundary_work << e.balance() << sim.state().last_max_overlap_fraction << sim.state().contacts << e.removed
-      << static_cast<long long>(sim.particles().size());
+      << static_cast<long long>(sim.particles().size()) << e.gas_work;
   csv.end_row();
 }
 
@@ -55,8 +57,10 @@ SceneRunReport run_scene(const Scene& scene, const SceneRunOptions& options) {
   ensure_directory(options.out, "--out");
   if (options.write_snapshots) ensure_directory(options.out / "snapshots", "--out");
   PvdCollection pvd(options.out / "particles.pvd");
+  PvdCollection gas_pvd(options.out / "gas.pvd");
+  const auto* gas = dynamic_cast<const coupling::GasCoupling*>(sim->force_field());
   CsvText energies({"time", "kinetic_translational", "kinetic_rotational", "potential", "stored", "dissipated",
-                    "boundary_work", "balance", "max_overlap_fraction", "contacts", "removed", "particles"});
+                    "boundary_work", "balance", "max_overlap_fraction", "contacts", "removed", "particles", "gas_work"});
   CsvText pattern({"time", "near_nodal_lines", "near_antinodes"});
   auto pattern_row = [&] {
     if (!sim->plate()) return;
@@ -70,6 +74,10 @@ SceneRunReport run_scene(const Scene& scene, const SceneRunOptions& options) {
     std::snprintf(name, sizeof name, "snapshots/particles_%09lld.vtp", sim->state().steps);
     write_vtp_snapshot(options.out / name, sim->particles());
     pvd.add(sim->time(), name);
+    if (!gas) return;
+    std::snprintf(name, sizeof name, "snapshots/gas_%09lld.vti", sim->state().steps);
+    gas::write_gas_snapshot(options.out / name, gas->gas());
+    gas_pvd.add(sim->time(), name);
   };
 
   report.t_start = sim->time();
@@ -123,6 +131,11 @@ SceneRunReport run_scene(const Scene& scene, const SceneRunOptions& options) {
   report.neighbour_builds = sim->state().neighbour_builds;
   report.last_skin = sim->state().skin;
   report.energy_end = sim->energy();
+  if (gas) {
+    const coupling::CouplingTally& t = gas->tally();
+    report.gas = SceneRunReport::GasCost{t.gas_steps, t.mapping_seconds, t.explicit_seconds, t.pressure_seconds,
+                                         t.newton_iterations, t.cg_iterations, t.largest_deficit};
+  }
   report.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;
 }

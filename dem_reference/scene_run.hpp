@@ -1,8 +1,11 @@
 // Running a scene to its end with its outputs (the `nvs dem run` verb):
 //   DIR/energies.csv   time series: time, kinetic (translational, rotational), potential, stored,
 //                      dissipated, boundary_work, balance, max_overlap_fraction, contacts, removed
-//                      (the energy carried off by particles removed beyond a plate's rim), particles
+//                      (the energy carried off by particles removed beyond a plate's rim), particles,
+//                      gas_work (done on the particles by the gas)
 //   DIR/particles.pvd  with DIR/snapshots/particles_NNNNNN.vtp (ParaView)
+//   DIR/gas.pvd        with a [gas] table: DIR/snapshots/gas_NNNNNN.vti, the gas's porosity,
+//                      pressure, density and velocity at the same times (open both in ParaView)
 //   DIR/checkpoint.bin at every checkpoint interval and at the end (restart with --restart)
 //   DIR/plate_pattern.csv, DIR/plate_positions.csv  with a flexible plate: the shares of beads near
 //                      its nodal lines and anti-nodes at each energy row (plate_pattern.hpp), and the
@@ -41,6 +44,14 @@ struct SceneRunReport {
   double last_skin = 0.0;          // m, the skin of the last neighbour list (adaptive_skin)
   DerivedParameters parameters;
   EnergyBudget energy_start, energy_end;
+  // With a [gas] table: the gas steps of the run and where their time went.
+  struct GasCost {
+    long long steps = 0;
+    double mapping_seconds = 0.0, explicit_seconds = 0.0, pressure_seconds = 0.0;
+    long long newton_iterations = 0, cg_iterations = 0;
+    double largest_deficit = 0.0;
+  };
+  std::optional<GasCost> gas;
 };
 
 SceneRunReport run_scene(const Scene& scene, const SceneRunOptions& options);

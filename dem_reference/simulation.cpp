@@ -69,6 +69,27 @@ Simulation::Simulation(Particles particles, std::vector<PlaneWall> walls, std::o
 
 Simulation::~Simulation() = default;
 
+void Simulation::set_force_field(std::unique_ptr<ParticleForceField> field) {
+  field_ = std::move(field);
+  removes_departed_ = false;
+  state_.field_force.resize(state_.particles.size());
+}
+
+void Simulation::update_field(bool advance) {
+  const std::size_t n = state_.particles.size();
+  ParticleSnapshot& snap = field_snapshot_;
+  snap.position.resize(n);
+  snap.velocity.resize(n);
+  snap.radius.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Placement& at = packed_[i].at;
+    snap.position[i] = {at.x, at.y, at.z};
+    snap.velocity[i] = packed_[i].motion.v_step;
+    snap.radius[i] = at.r;
+  }
+  field_->update(snap, state_.time, effective_gravity(state_.time), advance, state_.field_force);
+}
+
 void Simulation::restore(EngineState state) {
   const std::size_t n = state.particles.size();
   if (n > state_.particles.size() || state.wall_stretch.size() != n * surface_count()) {
@@ -77,6 +98,12 @@ void Simulation::restore(EngineState state) {
                      std::to_string(surface_count()) + " surfaces");
   }
   state_ = std::move(state);
+  if (field_ && state_.field_force.size() != n) {
+    // A checkpoint without the field (a bed settled in vacuum): the field starts from its own
+    // initial state, its forces computed afresh at the first step.
+    state_.field_force.assign(n, Vec3{});
+    state_.forces_ready = false;
+  }
   size_particle_arrays();
   walls_scanned_since_build_ = false;
   sync_contact_flags();
@@ -169,6 +196,11 @@ void Simulation::keep_particles(const std::vector<std::uint32_t>& order) {
   state_.particles.permute(order);
   permute_rows(packed_, order, 1, packed_spare_);
   permute_rows(relative_speed_, order, 1, relative_speed_spare_);
+  if (!state_.field_force.empty()) {
+    field_force_spare_.resize(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) field_force_spare_[k] = state_.field_force[order[k]];
+    state_.field_force.swap(field_force_spare_);
+  }
   size_particle_arrays();
 }
 
@@ -635,7 +667,8 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
   tally.contacts += on_walls.contacts + on_pairs.contacts;
   const Vec3 g = gravity_now_;
   const Vec3 frame_force_per_mass = g - settings_.gravity;
-  double boundary_work = 0.0;
+  const Vec3* const field_force = field_ ? state_.field_force.data() : nullptr;
+  double boundary_work = 0.0, gas_work = 0.0;
   std::size_t wall_k = 0, pair_k = 0;
   // Local pointers, as above: the flags stored below are bytes.
   const double* const mass = p.mass.data();
@@ -652,8 +685,13 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
   Vec3* const own_torque = scratch.torque.data();
   for (std::size_t i = first; i < last; ++i) {
     const double ri = packed[i].at.r, mi = mass[i];
+    // The body force (particle_force_field.hpp): gravity, the frame's inertial force, the field's.
     Vec3 f = mi * g, torque{};
     boundary_work += dot(mi * frame_force_per_mass, packed[i].motion.v_step);
+    if (field_force) {
+      f += field_force[i];
+      gas_work += dot(field_force[i], packed[i].motion.v_step);
+    }
     std::uint32_t touching = wall_active[i];
     for (const std::size_t end = wall_end[i - first]; wall_k < end; ++wall_k) {
       const ContactLane& cw = wall_lanes[wall_k / lane_count];
@@ -697,6 +735,7 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
     own_torque[i % particles_per_block] = torque;
   }
   tally.boundary_work += spring_dt * boundary_work;
+  tally.gas_work += spring_dt * gas_work;
 }
 
 bool Simulation::has_vector_rows() {
@@ -1006,6 +1045,7 @@ void Simulation::compute_forces(double spring_dt, bool drift_next) {
   for (const auto& tally : tallies_) {
     state_.dissipated += tally.dissipated;
     state_.boundary_work += tally.boundary_work;
+    state_.gas_work += tally.gas_work;
     stored += tally.stored;
     contacts += tally.contacts;
     max_overlap = std::max(max_overlap, tally.max_overlap);
@@ -1028,6 +1068,7 @@ void Simulation::advance(long long steps) {
         tallies_[b].spin_bound = std::max(tallies_[b].spin_bound, p.radius[i] * (std::abs(p.wx[i]) + std::abs(p.wy[i]) + std::abs(p.wz[i])));
       }
     }
+    if (field_) update_field(false);
     compute_forces(0.0, false);
     state_.forces_ready = true;
   }
@@ -1049,6 +1090,7 @@ void Simulation::advance(long long steps) {
     } else if (settings_.particle_contacts && list_expired()) {
       rebuild_neighbours();
     }
+    if (field_ && state_.steps % field_->steps_per_update() == 0) update_field(true);
     compute_forces(settings_.time_step, k + 1 < steps);
     particles_behind_ = true;
     if (team_->size() > 1 && ++steps_since_split_ >= rebalance_steps) split_blocks();
@@ -1082,6 +1124,7 @@ EnergyBudget Simulation::energy() const {
   e.stored = state_.stored;
   e.dissipated = state_.dissipated;
   e.boundary_work = state_.boundary_work;
+  e.gas_work = state_.gas_work;
   e.removed = state_.removed_energy;
   return e;
 }

@@ -22,11 +22,13 @@
 // one sweep over the particles makes a step.
 // In a scene whose only surface is the plate, a particle beyond the rim that moves away from it and
 // touches nothing has left for good: under gravity alone it keeps its horizontal velocity and never
-// returns over the plate. It is removed at once, and the energy it carries off is kept in the budget.
+// returns over the plate. It is removed at once, and the energy it carries off is kept in the budget
+// (not where a force field acts: the gas may carry it back).
 // Falling on below the plate it would have widened the list's displacement bound, which then
 // expired every few steps.
-// The gas phase (a later issue) adds a force per particle in the same loop and a grid the scene
-// owns; nothing here depends on it.
+// A field acting on every particle (the gas: particle_force_field.hpp) adds its force to the body
+// force at one place in the force pass, updated every few steps before the pass; the engine
+// knows nothing of what it is.
 // Outputs: the state, the energy budget (kinetic, potential, stored, dissipated, boundary work),
 // the largest overlap and the contact count.
 #pragma once
@@ -36,6 +38,7 @@
 #include "dem_reference/contact_law.hpp"
 #include "dem_reference/flexible_plate.hpp"
 #include "dem_reference/neighbour_list.hpp"
+#include "dem_reference/particle_force_field.hpp"
 #include "dem_reference/particles.hpp"
 #include "dem_reference/plane_wall.hpp"
 
@@ -74,10 +77,11 @@ struct EnergyBudget {
   double dissipated = 0.0;          // by dashpots and sliding since the start
   double boundary_work = 0.0;       // done on the particles by moving walls (and the frame's inertial force)
   double removed = 0.0;             // kinetic and potential, carried off by the particles removed
+  double gas_work = 0.0;            // done on the particles by the force field (the gas's drag and pressure)
   double mechanical() const { return kinetic_translational + kinetic_rotational + potential + stored; }
   // Constant up to the integration error: what the particles have plus what they lost or carried
   // off minus what they were given.
-  double balance() const { return mechanical() + dissipated + removed - boundary_work; }
+  double balance() const { return mechanical() + dissipated + removed - boundary_work - gas_work; }
 };
 
 // Everything a restart needs to continue bit for bit (checkpoint.hpp writes it).
@@ -92,6 +96,8 @@ struct EngineState {
   double skin = 0.0;               // m, of the current neighbour list
   long long list_built_step = 0;   // the step at which it was built
   double dissipated = 0.0, boundary_work = 0.0, stored = 0.0;
+  double gas_work = 0.0;           // J, done by the force field since the start
+  std::vector<Vec3> field_force;   // N, the force field's force on each particle (empty without one)
   double removed_energy = 0.0;     // J, carried off by the particles that left the plate for good
   long long removed_particles = 0;
   double max_overlap_fraction = 0.0;  // over the whole run
@@ -107,6 +113,12 @@ class Simulation {
   ~Simulation();
 
   void advance(long long steps);
+  // Gives the engine a field acting on every particle (before the first advance, or after a
+  // restore). A scene with one removes no particles beyond the plate's rim (the field may bring
+  // them back).
+  void set_force_field(std::unique_ptr<ParticleForceField> field);
+  ParticleForceField* force_field() { return field_.get(); }
+  const ParticleForceField* force_field() const { return field_.get(); }
   const EngineState& state() const { return state_; }
   // Replaces the state by one read from a checkpoint of the same scene (which may have lost
   // particles over the plate's rim since the start).
@@ -138,6 +150,7 @@ class Simulation {
   };
   struct BlockTally {
     double dissipated = 0.0, boundary_work = 0.0, stored = 0.0, max_overlap = 0.0;
+    double gas_work = 0.0;
     double max_move2 = 0.0;             // largest squared move of the block's particles since the wall scan
     DisplacementBox displacements;      // of the block's particles since the list build
     double speed_bound = 0.0;  // largest |vx| + |vy| + |vz| of the block's predicted velocities
@@ -189,8 +202,9 @@ class Simulation {
   bool find_departed(std::vector<std::uint8_t>& departed) const;
   // Removes the flagged particles (in a scene without a neighbour list; with one, rebuild_neighbours).
   void remove_departed(const std::vector<std::uint8_t>& departed);
-  // Their energy at the step under way, added to the budget: gravity alone acts on them, so their
-  // velocity at the step is the half-step one plus dt/2 g.
+  // Their energy at the step under way, added to the budget: gravity alone acts on them (no
+  // particle is removed where a force field acts), so their velocity at the step is the half-step
+  // one plus dt/2 g.
   void account_departed(const std::vector<std::uint8_t>& departed);
   // Keeps the particles `order` lists, in that order (all of them, or all but the departed), with
   // everything the engine holds per particle.
@@ -198,7 +212,13 @@ class Simulation {
   // Sizes the per-particle work arrays for the current particles (the block tallies keep the
   // bounds they held, which stay valid for a subset).
   void size_particle_arrays();
-  bool removes_departed_ = false;  // the plate is the only surface
+  bool removes_departed_ = false;  // the plate is the only surface, and no field acts
+  // The field's forces for the step at hand (from where the particles are), before its force pass;
+  // `advance`: the field's own state is first brought to the step.
+  void update_field(bool advance);
+  std::unique_ptr<ParticleForceField> field_;
+  ParticleSnapshot field_snapshot_;
+  std::vector<Vec3> field_force_spare_;
   std::vector<std::uint8_t> departed_;
   double next_skin() const;
   Vec3 effective_gravity(double t) const;

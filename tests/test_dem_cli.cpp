@@ -51,9 +51,10 @@ TEST_CASE("dem run: JSON contract, outputs, restart bit for bit, same result on 
   CHECK(fs::exists(box.dir / "full" / "energies.csv"));
   const auto energies = csv_rows(read_text(box.dir / "full" / "energies.csv"));
   CHECK(energies.front().front() == "time");
-  CHECK(energies.front().size() == 12);
+  CHECK(energies.front().size() == 13);
   CHECK(energies.front()[10] == "removed");
   CHECK(energies.front()[11] == "particles");
+  CHECK(energies.front()[12] == "gas_work");
   CHECK(j["removed_particles"] == 0);
 
   // Half the run, then the rest from its checkpoint: the final state equals the full run's.

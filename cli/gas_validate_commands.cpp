@@ -1,0 +1,181 @@
+// `nvs validate packed-bed | fluidisation | settling | gas-conservation | box-frame | channel`: the
+// gas phase and its coupling against textbook flows (validation/gas_validation.hpp). Each verb
+// writes a CSV table (and a figure where gnuplot is there) into --out and prints one JSON object
+// with --json.
+#include "cli/cli_support.hpp"
+#include "cli/commands.hpp"
+#include "common/atomic_file.hpp"
+#include "common/csv_table.hpp"
+#include "common/figures.hpp"
+#include "validation/gas_validation.hpp"
+
+#include <chrono>
+#include <filesystem>
+#include <memory>
+#include <sstream>
+
+namespace nvs::cli {
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void write_table(const std::string& out, const std::string& name, const std::vector<std::string>& header,
+                 const std::vector<std::vector<double>>& columns) {
+  if (out.empty()) return;
+  std::filesystem::create_directories(out);
+  CsvText table(header);
+  for (std::size_t row = 0; row < columns.front().size(); ++row) {
+    for (const auto& c : columns) table << c[row];
+    table.end_row();
+  }
+  write_file_atomically(std::filesystem::path(out) / (name + ".csv"), table.text());
+  render_figures(name, out);
+}
+
+}  // namespace
+
+void add_gas_validate_commands(CLI::App& validate) {
+  {
+    struct Args { validation::PackedBedOptions o; std::string out; bool json = false; };
+    auto a = std::make_shared<Args>();
+    auto* v = validate.add_subcommand("packed-bed", "gas through a fixed bed: pressure drop against Ergun's equation");
+    v->add_option("--velocities", a->o.velocities, "superficial inflow velocities (m/s)");
+    v->add_option("--diameter", a->o.diameter, "bead diameter and lattice spacing (m)");
+    v->add_option("--layers", a->o.layers, "bed height in beads (at least 6)");
+    v->add_option("--dt", a->o.time_step, "gas time step (s)");
+    v->add_option("--out", a->out, "folder for packed_bed.csv and its figure");
+    v->add_flag("--json", a->json, "print one JSON object on stdout");
+    v->callback([a] {
+      require_positive(a->o.diameter, "--diameter");
+      require_positive(a->o.time_step, "--dt");
+      if (a->o.layers < 6) throw InputError("--layers = " + std::to_string(a->o.layers) + ": at least 6");
+      for (double u : a->o.velocities) require_positive(u, "--velocities");
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto r = validation::validate_packed_bed(a->o);
+      write_table(a->out, "packed_bed", {"superficial_velocity_m_s", "pressure_drop_pa_per_m", "ergun_pa_per_m", "rel_error"},
+                  {r.superficial_velocity, r.pressure_drop_per_length, r.ergun, r.rel_error});
+      nlohmann::json j{{"superficial_velocity_m_s", r.superficial_velocity}, {"pressure_drop_pa_per_m", r.pressure_drop_per_length},
+                       {"ergun_pa_per_m", r.ergun}, {"rel_error", r.rel_error}, {"max_rel_error", r.max_rel_error},
+                       {"porosity", r.porosity}, {"diameter_m", a->o.diameter}, {"closure", "ergun-wen-yu"},
+                       {"gas_steps", r.gas_steps}, {"wall_time_s", seconds_since(t0)}};
+      std::ostringstream text;
+      text << "packed bed (eps = " << r.porosity << "): largest error against Ergun " << r.max_rel_error << "\n";
+      report(a->json, j, text.str());
+    });
+  }
+  {
+    struct Args { validation::SettlingOptions o; std::vector<std::string> closures{"stokes", "schiller-naumann"}; std::string out; bool json = false; };
+    auto a = std::make_shared<Args>();
+    auto* v = validate.add_subcommand("settling", "one bead released in still air: terminal velocity against its drag law");
+    v->add_option("--closures", a->closures, "drag closures (stokes, schiller-naumann, ergun-wen-yu, beetstra)");
+    v->add_option("--diameter", a->o.diameter, "bead diameter (m)");
+    v->add_option("--t", a->o.t_end, "simulated time (s)");
+    v->add_option("--dt", a->o.time_step, "particle time step (s); the gas step is 5 of them");
+    v->add_option("--out", a->out, "folder for settling.csv");
+    v->add_flag("--json", a->json, "print one JSON object on stdout");
+    v->callback([a] {
+      require_positive(a->o.diameter, "--diameter");
+      require_positive(a->o.t_end, "--t");
+      require_positive(a->o.time_step, "--dt");
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto cases = validation::validate_settling(a->o, a->closures);
+      nlohmann::json list = nlohmann::json::array();
+      std::vector<double> index, measured, expected, error;
+      std::ostringstream text;
+      for (const auto& c : cases) {
+        list.push_back({{"closure", c.closure}, {"terminal_velocity_m_s", c.terminal_velocity}, {"expected_m_s", c.expected},
+                        {"rel_error", c.rel_error}, {"reynolds", c.reynolds}});
+        index.push_back(static_cast<double>(index.size()));
+        measured.push_back(c.terminal_velocity);
+        expected.push_back(c.expected);
+        error.push_back(c.rel_error);
+        text << "settling, " << c.closure << ": " << c.terminal_velocity << " m/s against " << c.expected << " (rel. error " << c.rel_error << ")\n";
+      }
+      write_table(a->out, "settling", {"case", "terminal_velocity_m_s", "expected_m_s", "rel_error"}, {index, measured, expected, error});
+      report(a->json, {{"cases", list}, {"diameter_m", a->o.diameter}, {"t_end_s", a->o.t_end}, {"wall_time_s", seconds_since(t0)}}, text.str());
+    });
+  }
+  {
+    struct Args { validation::ConservationOptions o; bool json = false; };
+    auto a = std::make_shared<Args>();
+    auto* v = validate.add_subcommand("gas-conservation", "gas mass in a closed box, momentum of gas and beads in a periodic one");
+    v->add_option("--steps", a->o.gas_steps, "gas steps of the mass run (the momentum run takes a tenth)");
+    v->add_option("--particles", a->o.particles, "beads moving through the gas");
+    v->add_option("--threads", a->o.threads, "threads of the particle engine");
+    v->add_flag("--json", a->json, "print one JSON object on stdout");
+    v->callback([a] {
+      if (a->o.gas_steps < 10) throw InputError("--steps = " + std::to_string(a->o.gas_steps) + ": at least 10");
+      if (a->o.particles < 1) throw InputError("--particles = " + std::to_string(a->o.particles) + ": at least 1");
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto r = validation::validate_gas_conservation(a->o);
+      nlohmann::json j{{"gas_mass_rel_drift", r.gas_mass_rel_drift}, {"momentum_rel_drift", r.momentum_rel_drift},
+                       {"steps", r.steps}, {"momentum_steps", r.momentum_steps}, {"momentum_scale_kg_m_s", r.momentum_scale},
+                       {"momentum_exchanged", r.momentum_exchanged},
+                       {"wall_time_s", seconds_since(t0)}};
+      std::ostringstream text;
+      text << "gas mass drift " << r.gas_mass_rel_drift << " over " << r.steps << " gas steps; momentum drift "
+           << r.momentum_rel_drift << " over " << r.momentum_steps << "\n";
+      report(a->json, j, text.str());
+    });
+  }
+  {
+    struct Args { validation::BoxFrameOptions o; std::string out; bool json = false; };
+    auto a = std::make_shared<Args>();
+    auto* v = validate.add_subcommand("box-frame", "the closed box of section 2.6.4 shaken at 25 Hz, solved in its own frame");
+    v->add_option("--nz", a->o.nz, "cells along the height (5 x 5 across)");
+    v->add_option("--dt", a->o.time_step, "gas time step (s)");
+    v->add_option("--periods", a->o.periods, "periods run; the last is measured");
+    v->add_option("--out", a->out, "folder for box_frame.csv and its figure");
+    v->add_flag("--json", a->json, "print one JSON object on stdout");
+    v->callback([a] {
+      require_positive(a->o.time_step, "--dt");
+      if (a->o.nz < 2) throw InputError("--nz = " + std::to_string(a->o.nz) + ": at least 2");
+      if (a->o.periods < 1) throw InputError("--periods = " + std::to_string(a->o.periods) + ": at least 1");
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto r = validation::validate_box_frame(a->o);
+      write_table(a->out, "box_frame", {"time_s", "max_gas_speed_m_s", "pressure_gradient_rel_error"}, {r.time, r.speed, r.gradient_error});
+      nlohmann::json j{{"max_gas_speed_m_s", r.max_gas_speed}, {"max_pressure_gradient_rel_error", r.max_pressure_gradient_rel_error},
+                       {"estimated_redistribution_speed_m_s", r.estimated_speed}, {"a_omega_m_s", r.a_omega},
+                       {"max_gas_speed_over_a_omega", r.max_gas_speed / r.a_omega}, {"gas_steps", r.gas_steps},
+                       {"wall_time_s", seconds_since(t0)}};
+      std::ostringstream text;
+      text << "box frame: largest gas speed " << r.max_gas_speed << " m/s (estimate " << r.estimated_speed
+           << "), pressure gradient error " << r.max_pressure_gradient_rel_error << "\n";
+      report(a->json, j, text.str());
+    });
+  }
+  {
+    struct Args { validation::ChannelOptions o; std::string out; bool json = false; };
+    auto a = std::make_shared<Args>();
+    auto* v = validate.add_subcommand("channel", "plane channel flow, uniform inflow to an open outlet, against Poiseuille's profile");
+    v->add_option("--nx", a->o.nx, "cells along the channel");
+    v->add_option("--length", a->o.length, "channel length (m)");
+    v->add_option("--height", a->o.height, "channel height (m)");
+    v->add_option("--nz", a->o.nz, "cells across it");
+    v->add_option("--steps", a->o.steps, "gas steps");
+    v->add_option("--dt", a->o.time_step, "gas time step (s)");
+    v->add_option("--out", a->out, "folder for channel.csv (the profile at 3/4 of the length)");
+    v->add_flag("--json", a->json, "print one JSON object on stdout");
+    v->callback([a] {
+      require_positive(a->o.time_step, "--dt");
+      require_positive(a->o.length, "--length");
+      require_positive(a->o.height, "--height");
+      if (a->o.nx < 4 || a->o.nz < 2) throw InputError("--nx at least 4 and --nz at least 2 (got " + std::to_string(a->o.nx) + ", " + std::to_string(a->o.nz) + ")");
+      if (a->o.steps < 1) throw InputError("--steps = " + std::to_string(a->o.steps) + ": at least 1");
+      const auto r = validation::validate_channel(a->o);
+      write_table(a->out, "channel", {"z_m", "u_m_s", "u_poiseuille_m_s"}, {r.z, r.u, r.u_poiseuille});
+      nlohmann::json j{{"profile_rel_error", r.profile_rel_error}, {"developed_fraction", r.developed_fraction},
+                       {"cell_steps_per_s", r.cell_steps_per_s}, {"stepping_time_s", r.stepping_time_s}, {"cells", r.cells},
+                       {"steps", r.steps}, {"newton_iterations_per_step", r.newton_iterations_per_step}};
+      std::ostringstream text;
+      text << "channel: profile error " << r.profile_rel_error << " (" << r.developed_fraction << " viscous times), "
+           << r.cell_steps_per_s << " cell-steps/s\n";
+      report(a->json, j, text.str());
+    });
+  }
+}
+
+}  // namespace nvs::cli

@@ -1,0 +1,221 @@
+// The exchange between particles and gas at a gas step (gas_coupling.hpp).
+#include "dem_reference/coupling/gas_coupling.hpp"
+
+#include "common/error.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+namespace nvs::dem::coupling {
+
+namespace {
+
+double along(const Vec3& v, int a) { return a == 0 ? v.x : a == 1 ? v.y : v.z; }
+
+double interpolate(const gas::Field& f, const NodeWeights& w) {
+  double sum = 0.0;
+  for (int q = 0; q < 8; ++q) sum += w.weight[q] * f.values()[w.index[q]];
+  return sum;
+}
+
+void deposit(gas::Field& f, const NodeWeights& w, double amount) {
+  for (int q = 0; q < 8; ++q) f.values()[w.index[q]] += w.weight[q] * amount;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+GasCoupling::GasCoupling(gas::GasSolver gas, const CouplingSettings& settings)
+    : gas_(std::move(gas)), settings_(settings) {
+  const gas::GridShape& g = gas_.grid();
+  solid_ = gas::Field(g.cells, 0.0);
+  for (int c = 0; c < 3; ++c) {
+    face_solid_[c] = gas::Field(gas::face_points(g, c), 0.0);
+    pressure_gradient_[c] = gas::Field(gas::face_points(g, c), 0.0);
+  }
+}
+
+void GasCoupling::map_particles(const ParticleSnapshot& p) {
+  const gas::GridShape& g = gas_.grid();
+  gas::GasFields& f = gas_.fields();
+  const std::size_t n = p.position.size();
+  weights_.resize(n);
+  inside_.assign(n, 0);
+  drag_coefficient_.assign(n, 0.0);
+  solid_.fill(0.0);
+  for (auto& s : face_solid_) s.fill(0.0);
+  tally_.particles_outside = 0;
+  for (std::size_t a = 0; a < n; ++a) {
+    bool inside = lattice_weights(g, gas_.boundaries(), -1, f.porosity, p.position[a], weights_[a][0]);
+    for (int c = 0; c < 3 && inside; ++c) {
+      inside = lattice_weights(g, gas_.boundaries(), c, f.velocity[c], p.position[a], weights_[a][1 + c]);
+    }
+    if (!inside) {
+      ++tally_.particles_outside;
+      continue;
+    }
+    inside_[a] = 1;
+    const double volume = 4.0 / 3.0 * std::numbers::pi * p.radius[a] * p.radius[a] * p.radius[a];
+    deposit(solid_, weights_[a][0], volume);
+    for (int c = 0; c < 3; ++c) deposit(face_solid_[c], weights_[a][1 + c], volume);
+  }
+  const double cell_volume = g.cell_volume();
+  const double eps_min = settings_.minimum_porosity;
+  auto porosity_of = [&](double solid) {
+    const double eps = 1.0 - solid / cell_volume;
+    if (eps < eps_min) {
+      ++tally_.clipped_cells;
+      return eps_min;
+    }
+    return eps;
+  };
+  for (std::size_t v = 0; v < solid_.values().size(); ++v) f.porosity.values()[v] = porosity_of(solid_.values()[v]);
+  for (int c = 0; c < 3; ++c) {
+    for (std::size_t v = 0; v < face_solid_[c].values().size(); ++v) {
+      f.face_porosity[c].values()[v] = porosity_of(face_solid_[c].values()[v]);
+    }
+  }
+  // Drag coefficients from the gas at the start of the step (eq. 2.8), weighted onto the faces.
+  const gas::GasProperties& air = gas_.gas();
+  for (int c = 0; c < 3; ++c) {
+    f.drag_coefficient[c].fill(0.0);
+    f.drag_source[c].fill(0.0);
+  }
+  for (std::size_t a = 0; a < n; ++a) {
+    if (!inside_[a]) continue;
+    const auto& w = weights_[a];
+    const double eps = std::min(1.0, interpolate(f.porosity, w[0]));
+    const double rho = interpolate(f.density, w[0]);
+    double slip2 = 0.0;
+    for (int c = 0; c < 3; ++c) {
+      const double slip = interpolate(f.velocity[c], w[1 + c]) - along(p.velocity[a], c);
+      slip2 += slip * slip;
+    }
+    const double d = 2.0 * p.radius[a];
+    const double re = d * rho * eps * std::sqrt(slip2) / air.viscosity;
+    const double beta = 3.0 * std::numbers::pi * air.viscosity * d * drag_factor(settings_.closure, re, eps);
+    drag_coefficient_[a] = beta;
+    for (int c = 0; c < 3; ++c) {
+      deposit(f.drag_coefficient[c], w[1 + c], beta / cell_volume);
+      deposit(f.drag_source[c], w[1 + c], beta * along(p.velocity[a], c) / cell_volume);
+    }
+  }
+}
+
+void GasCoupling::particle_forces(const ParticleSnapshot& p, std::vector<Vec3>& force) {
+  const gas::GridShape& g = gas_.grid();
+  const gas::GasFields& f = gas_.fields();
+  // grad p on every face: across the two cells where the face carries a momentum equation, and
+  // the neighbouring face's where the side prescribes the velocity (walls, inflow), so that a bead
+  // at a wall still feels the hydrostatic gradient.
+  for (int c = 0; c < 3; ++c) {
+    gas::Field& grad = pressure_gradient_[c];
+    const auto& n = grad.points();
+    const int e[3] = {c == 0, c == 1, c == 2};
+    const double inv_h = 1.0 / g.spacing_along(c);
+    for (int k = 0; k < n[2]; ++k)
+      for (int j = 0; j < n[1]; ++j)
+        for (int i = 0; i < n[0]; ++i) grad(i, j, k) = inv_h * (f.pressure(i, j, k) - f.pressure(i - e[0], j - e[1], k - e[2]));
+    for (int high = 0; high < 2; ++high) {
+      const gas::SideKind kind = gas::side(gas_.boundaries(), c, high).kind;
+      if (kind == gas::SideKind::periodic || kind == gas::SideKind::pressure) continue;
+      const int face = high ? n[c] - 1 : 0, inner = high ? n[c] - 2 : 1;
+      for (int k = 0; k < (c == 2 ? 1 : n[2]); ++k)
+        for (int j = 0; j < (c == 1 ? 1 : n[1]); ++j)
+          for (int i = 0; i < (c == 0 ? 1 : n[0]); ++i) {
+            int at[3] = {i, j, k}, from[3] = {i, j, k};
+            at[c] = face;
+            from[c] = inner;
+            grad(at[0], at[1], at[2]) = n[c] > 2 ? grad(from[0], from[1], from[2]) : 0.0;
+          }
+    }
+  }
+  const std::size_t count = p.position.size();
+  force.assign(count, Vec3{});
+  for (std::size_t a = 0; a < count; ++a) {
+    if (!inside_[a]) continue;
+    const auto& w = weights_[a];
+    const double volume = 4.0 / 3.0 * std::numbers::pi * p.radius[a] * p.radius[a] * p.radius[a];
+    double out[3];
+    for (int c = 0; c < 3; ++c) {
+      const double u = interpolate(f.velocity[c], w[1 + c]);
+      out[c] = drag_coefficient_[a] * (u - along(p.velocity[a], c)) - volume * interpolate(pressure_gradient_[c], w[1 + c]);
+    }
+    force[a] = {out[0], out[1], out[2]};
+  }
+}
+
+void GasCoupling::update(const ParticleSnapshot& particles, double t, const Vec3& g, bool advance, std::vector<Vec3>& force) {
+  const auto start = std::chrono::steady_clock::now();
+  map_particles(particles);
+  if (!advance && tally_.gas_steps == 0) {
+    // The start of a run: the gas begins with the particles already in it.
+    gas::GasFields& f = gas_.fields();
+    f.porosity_old = f.porosity;
+    f.face_porosity_old = f.face_porosity;
+  }
+  double mapping = seconds_since(start);
+  if (advance) {
+    const double dt = gas_time_step();
+    gas::GasStepReport r;
+    try {
+      r = gas_.step(dt, g, t - dt);
+    } catch (const SolverError& e) {
+      throw SolverError("gas step " + std::to_string(tally_.gas_steps + 1) + " of the run: " + e.what());
+    }
+    ++tally_.gas_steps;
+    tally_.newton_iterations += r.newton_iterations;
+    tally_.cg_iterations += r.cg_iterations;
+    tally_.largest_deficit = std::max(tally_.largest_deficit, r.relative_deficit);
+    tally_.explicit_seconds += r.explicit_seconds;
+    tally_.pressure_seconds += r.pressure_seconds;
+  }
+  const auto back = std::chrono::steady_clock::now();
+  particle_forces(particles, force);
+  mapping += seconds_since(back);
+  tally_.mapping_seconds += mapping;
+}
+
+namespace {
+
+// The fields a checkpoint holds, in order: what the next step reads of the old time level.
+template <class Fields, class Visit>
+void each_saved_field(Fields& f, const Visit& visit) {
+  visit(f.pressure);
+  visit(f.porosity_old);
+  for (int c = 0; c < 3; ++c) {
+    visit(f.velocity[c]);
+    visit(f.face_porosity_old[c]);
+  }
+}
+
+}  // namespace
+
+std::vector<double> GasCoupling::saved_state() const {
+  std::vector<double> values{static_cast<double>(tally_.gas_steps)};
+  each_saved_field(gas_.fields(), [&](const gas::Field& f) { values.insert(values.end(), f.values().begin(), f.values().end()); });
+  return values;
+}
+
+void GasCoupling::restore_state(const std::vector<double>& values) {
+  std::size_t expected = 1;
+  each_saved_field(gas_.fields(), [&](const gas::Field& f) { expected += f.values().size(); });
+  if (values.size() != expected) {
+    throw InputError("checkpoint: the gas state holds " + std::to_string(values.size()) + " values; this scene's grid needs " +
+                     std::to_string(expected));
+  }
+  tally_.gas_steps = static_cast<long long>(values[0]);
+  std::size_t at = 1;
+  each_saved_field(gas_.fields(), [&](gas::Field& f) {
+    std::copy(values.begin() + static_cast<std::ptrdiff_t>(at), values.begin() + static_cast<std::ptrdiff_t>(at + f.values().size()), f.values().begin());
+    at += f.values().size();
+  });
+  gas_.refresh_ghosts();
+}
+
+}  // namespace nvs::dem::coupling

@@ -1,0 +1,175 @@
+// One gas step (gas_solver.hpp; thesis section 2.5.1, Fig. 2.2): ghosts, the explicit momentum
+// A^n with gravity and the drag source, the Newton pressure correction, and the new porosity
+// becoming the old.
+#include "dem_reference/gas/gas_solver.hpp"
+
+#include "common/error.hpp"
+#include "dem_reference/gas/explicit_terms.hpp"
+#include "dem_reference/gas/pressure_correction.hpp"
+
+#include "common/number_format.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace nvs::dem::gas {
+
+namespace {
+
+struct Offset {
+  int i, j, k;
+};
+inline Offset unit(int axis) { return {axis == 0, axis == 1, axis == 2}; }
+double component(const Vec3& v, int c) { return c == 0 ? v.x : c == 1 ? v.y : v.z; }
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+GasSolver::GasSolver(const GridShape& grid, const Boundaries& boundaries, const GasProperties& gas,
+                     const PressureSolveSettings& settings)
+    : grid_(grid), boundaries_(boundaries), gas_(gas), settings_(settings) {
+  check_boundaries(boundaries);
+  const auto& n = grid.cells;
+  fields_.pressure = Field(n, 0.0);
+  fields_.density = Field(n, gas.density(gas.pressure));
+  fields_.porosity = fields_.porosity_old = Field(n, 1.0);
+  for (int c = 0; c < 3; ++c) {
+    const auto faces = face_points(grid, c);
+    fields_.velocity[c] = Field(faces, 0.0);
+    fields_.face_porosity[c] = fields_.face_porosity_old[c] = Field(faces, 1.0);
+    fields_.drag_coefficient[c] = fields_.drag_source[c] = Field(faces, 0.0);
+    explicit_momentum_[c] = Field(faces, 0.0);
+  }
+  pressure_ = std::make_unique<PressureCorrection>(grid, boundaries, gas, settings);
+  refresh_ghosts();
+}
+
+GasSolver::~GasSolver() = default;
+GasSolver::GasSolver(GasSolver&&) noexcept = default;
+GasSolver& GasSolver::operator=(GasSolver&&) noexcept = default;
+
+void GasSolver::refresh_ghosts() {
+  fill_pressure_ghosts(fields_.pressure, boundaries_, gas_.pressure);
+  for (std::size_t v = 0; v < fields_.density.values().size(); ++v) {
+    fields_.density.values()[v] = gas_.density(gas_.pressure + fields_.pressure.values()[v]);
+  }
+  fill_scalar_ghosts(fields_.porosity, boundaries_);
+  fill_scalar_ghosts(fields_.porosity_old, boundaries_);
+  for (int c = 0; c < 3; ++c) {
+    fill_velocity_ghosts(fields_.velocity[c], c, boundaries_);
+    fill_face_scalar_ghosts(fields_.face_porosity[c], c, boundaries_);
+    fill_face_scalar_ghosts(fields_.face_porosity_old[c], c, boundaries_);
+  }
+}
+
+void GasSolver::set_uniform_velocity(const Vec3& u) {
+  for (int c = 0; c < 3; ++c) fields_.velocity[c].fill(component(u, c));
+  refresh_ghosts();
+}
+
+GasStepReport GasSolver::step(double dt, const Vec3& g, double time) {
+  if (!(dt > 0.0)) throw InputError("gas step: the time step must be positive");
+  GasStepReport report;
+  refresh_ghosts();
+  check_stability(dt, time, report);
+  const auto start = std::chrono::steady_clock::now();
+  // [eps rho]^n of every cell, and A^n (eq. 2.17) plus dt alpha on every face.
+  Field old_mass(grid_.cells, 0.0);
+  for (std::size_t v = 0; v < old_mass.values().size(); ++v) {
+    old_mass.values()[v] = fields_.porosity_old.values()[v] * fields_.density.values()[v];
+  }
+  std::array<Field, 3> flux;
+  mass_fluxes(fields_, fields_.density, flux);
+  for (int c = 0; c < 3; ++c) {
+    Field& a = explicit_momentum_[c];
+    a.fill(0.0);
+    add_convection(grid_, fields_, flux, c, a);
+    add_viscous_stress(grid_, fields_, gas_.viscosity, c, a);
+    const Field& eps = fields_.face_porosity_old[c];
+    const Field& u = fields_.velocity[c];
+    const Field& alpha = fields_.drag_source[c];
+    const Offset e = unit(c);
+    const double gc = component(g, c);
+    const auto& n = a.points();
+    for (int k = 0; k < n[2]; ++k)
+      for (int j = 0; j < n[1]; ++j)
+        for (int i = 0; i < n[0]; ++i) {
+          const double rho_f = 0.5 * (fields_.density(i - e.i, j - e.j, k - e.k) + fields_.density(i, j, k));
+          const double eps_rho = eps(i, j, k) * rho_f;
+          a(i, j, k) = eps_rho * u(i, j, k) + dt * (a(i, j, k) + eps_rho * gc + alpha(i, j, k));
+        }
+  }
+  report.explicit_seconds = seconds_since(start);
+  const auto pressure_start = std::chrono::steady_clock::now();
+  const Field p_old = fields_.pressure, rho_old = fields_.density;
+  const std::array<Field, 3> u_old = fields_.velocity;
+  try {
+    pressure_->solve(fields_, explicit_momentum_, old_mass, dt, time, report);
+  } catch (...) {
+    fields_.pressure = p_old;
+    fields_.density = rho_old;
+    fields_.velocity = u_old;
+    throw;
+  }
+  report.pressure_seconds = seconds_since(pressure_start);
+  fields_.porosity_old = fields_.porosity;
+  for (int c = 0; c < 3; ++c) fields_.face_porosity_old[c] = fields_.face_porosity[c];
+  return report;
+}
+
+void GasSolver::check_stability(double dt, double time, GasStepReport& report) const {
+  const Vec3& h = grid_.spacing;
+  double rho_min = std::numeric_limits<double>::infinity();
+  for (double rho : fields_.density.values()) rho_min = std::min(rho_min, rho);
+  report.viscous_number = gas_.viscosity / rho_min * dt * (1.0 / (h.x * h.x) + 1.0 / (h.y * h.y) + 1.0 / (h.z * h.z));
+  for (int c = 0; c < 3; ++c) {
+    double fastest = 0.0;
+    for (double u : fields_.velocity[c].values()) fastest = std::max(fastest, std::abs(u));
+    report.courant = std::max(report.courant, fastest * dt / grid_.spacing_along(c));
+  }
+  if (report.viscous_number > 0.5 || report.courant > 1.0 || !std::isfinite(report.courant)) {
+    throw SolverError("gas step at t = " + format_double(time) + " s, dt = " + format_double(dt) +
+                      " s: beyond the explicit terms' stability limit (viscous number " + format_double(report.viscous_number) +
+                      ", at most 0.5; Courant number " + format_double(report.courant) + ", at most 1): take a smaller gas step or coarser cells");
+  }
+}
+
+double GasSolver::mass() const {
+  double sum = 0.0;
+  const auto& n = grid_.cells;
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i) sum += fields_.porosity_old(i, j, k) * fields_.density(i, j, k);
+  return sum * grid_.cell_volume();
+}
+
+Vec3 GasSolver::momentum() const {
+  double sum[3] = {0.0, 0.0, 0.0};
+  for (int c = 0; c < 3; ++c) {
+    const Field& u = fields_.velocity[c];
+    const Field& eps = fields_.face_porosity_old[c];
+    const Offset e = unit(c);
+    const bool periodic = side(boundaries_, c, 0).kind == SideKind::periodic;
+    const auto& n = u.points();
+    int hi[3] = {n[0], n[1], n[2]};
+    if (periodic) --hi[c];  // the last face is the first
+    for (int k = 0; k < hi[2]; ++k)
+      for (int j = 0; j < hi[1]; ++j)
+        for (int i = 0; i < hi[0]; ++i) {
+          const double rho_f = 0.5 * (fields_.density(i - e.i, j - e.j, k - e.k) + fields_.density(i, j, k));
+          sum[c] += eps(i, j, k) * rho_f * u(i, j, k);
+        }
+  }
+  const double v = grid_.cell_volume();
+  return {sum[0] * v, sum[1] * v, sum[2] * v};
+}
+
+double GasSolver::cell_velocity(int c, int i, int j, int k) const {
+  const Offset e = unit(c);
+  return 0.5 * (fields_.velocity[c](i, j, k) + fields_.velocity[c](i + e.i, j + e.j, k + e.k));
+}
+
+}  // namespace nvs::dem::gas

@@ -1,0 +1,105 @@
+// The gas phase of the GD-CFD engine (thesis section 2.5, eq. 2.11-2.21), knowing nothing of
+// particles: what they do to the gas arrives as fields on the grid (porosity, and the drag
+// split s_p = beta u - alpha of section 2.5.1), set by the coupling before each step.
+//   d(eps rho)/dt + div(eps rho u) = 0                                               (eq. 2.11)
+//   d(eps rho u)/dt + div(eps rho u u) = -eps grad p - (beta u - alpha) + div(eps sigma) + eps rho g
+//                                                                                    (eq. 2.12)
+//   rho = p M / (R T)                                                                (eq. 2.14)
+// with u the interstitial gas velocity and sigma = mu (grad u + grad u^T) - (2/3) mu (div u) I the
+// Newtonian viscous stress (eq. 2.12's tau is the momentum flux, -sigma). g is the body
+// acceleration in the frame the grid rests in (g minus the box's acceleration in a shaken box).
+// Method (section 2.5.1): convection (van Leer-limited, a second-order TVD scheme in the place of
+// Barton's) and viscous stress explicit, giving A^n of eq. 2.17; pressure and drag implicit
+// (eq. 2.18); the mass deficit of eq. 2.19 driven to zero by Newton iterations on the pressure,
+// each a linear solve of eq. 2.21 by conjugate gradients with an incomplete-Cholesky
+// preconditioner (Eigen), the Jacobian built at the first iteration of a step only.
+// Outputs: the fields at the new time level, and what the step cost.
+#pragma once
+
+#include "dem_reference/gas/gas_boundaries.hpp"
+#include "dem_reference/gas/gas_properties.hpp"
+#include "dem_reference/gas/staggered_grid.hpp"
+
+#include <array>
+#include <memory>
+
+namespace nvs::dem::gas {
+
+struct PressureSolveSettings {
+  // Newton stops when every cell's mass deficit over a step, |D| dt / (eps rho), is below this.
+  double newton_tolerance = 1e-13;
+  int max_newton_iterations = 30;
+  double cg_tolerance = 1e-9;  // relative residual of each linear solve
+  int max_cg_iterations = 2000;
+};
+
+// The gas state at one time level, and what the coupling sets for the next step.
+struct GasFields {
+  // cells: p - p0 in Pa (p0 = GasProperties::pressure: the small differences that drive the flow
+  // would otherwise be lost to the rounding of 1e5 Pa, 1.5e-11 Pa, which caps the mass deficit
+  // at ~1e-13 of the mass per step), and the density of eq. 2.14 in kg/m^3
+  Field pressure, density;
+  Field porosity, porosity_old;            // cells: eps at the new and the previous time level
+  std::array<Field, 3> velocity;           // faces of each axis: interstitial u, m/s
+  std::array<Field, 3> face_porosity, face_porosity_old;
+  std::array<Field, 3> drag_coefficient;   // faces: beta, kg / (m^3 s)
+  std::array<Field, 3> drag_source;        // faces: alpha, N / m^3
+};
+
+struct GasStepReport {
+  int newton_iterations = 0;
+  long long cg_iterations = 0;
+  double relative_deficit = 0.0;  // the largest |D| dt / (eps rho) at the end
+  double courant = 0.0;           // the largest |u| dt / h at the old level
+  double viscous_number = 0.0;    // the largest nu dt sum 1/h^2 (explicit viscous stress: at most 1/2)
+  double explicit_seconds = 0.0;  // convection and viscous stress
+  double pressure_seconds = 0.0;  // the Newton iterations with their linear solves
+};
+
+class PressureCorrection;
+
+class GasSolver {
+ public:
+  GasSolver(const GridShape& grid, const Boundaries& boundaries, const GasProperties& gas,
+            const PressureSolveSettings& settings = {});
+  ~GasSolver();
+  GasSolver(GasSolver&&) noexcept;
+  GasSolver& operator=(GasSolver&&) noexcept;
+
+  // Advances the gas by dt from `time` (used in messages) under the body acceleration g (its value
+  // at the new time level where it varies: the frame of a shaken box). The
+  // porosity, face_porosity, drag_coefficient and drag_source fields must hold the new time
+  // level's values (1, 1, 0, 0 without particles). SolverError when the step exceeds the explicit
+  // terms' stability limits (a Courant number above 1, a viscous number above 1/2) or the pressure
+  // does not converge (with the time and the deficit); the fields are then left at the old level.
+  GasStepReport step(double dt, const Vec3& g, double time = 0.0);
+
+  GasFields& fields() { return fields_; }
+  const GasFields& fields() const { return fields_; }
+  const GridShape& grid() const { return grid_; }
+  const Boundaries& boundaries() const { return boundaries_; }
+  const GasProperties& gas() const { return gas_; }
+
+  // sum eps rho V over the cells, kg
+  double mass() const;
+  // sum eps rho_f u V over the distinct faces of each axis (rho_f the mean of the two cells), kg m/s
+  Vec3 momentum() const;
+  // The velocity component `c` averaged to cell (i, j, k)'s centre.
+  double cell_velocity(int c, int i, int j, int k) const;
+  // Sets every face's velocity to u (and the boundary faces to what their sides prescribe).
+  void set_uniform_velocity(const Vec3& u);
+  // The ghosts of every field, from the current interior values (after fields are written).
+  void refresh_ghosts();
+
+ private:
+  void check_stability(double dt, double time, GasStepReport& report) const;
+  GridShape grid_;
+  Boundaries boundaries_;
+  GasProperties gas_;
+  PressureSolveSettings settings_;
+  GasFields fields_;
+  std::array<Field, 3> explicit_momentum_;  // A^n of eq. 2.17, per face
+  std::unique_ptr<PressureCorrection> pressure_;
+};
+
+}  // namespace nvs::dem::gas

@@ -1,0 +1,177 @@
+// Newton iterations on the gas pressure with ICCG corrections (pressure_correction.hpp; thesis
+// eq. 2.18-2.21). Cells are numbered i + nx (j + ny k) in the linear system.
+#include "dem_reference/gas/pressure_correction.hpp"
+
+#include "common/error.hpp"
+#include "common/number_format.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace nvs::dem::gas {
+
+namespace {
+
+struct Offset {
+  int i, j, k;
+};
+inline Offset unit(int axis) { return {axis == 0, axis == 1, axis == 2}; }
+
+}  // namespace
+
+PressureCorrection::PressureCorrection(const GridShape& grid, const Boundaries& boundaries, const GasProperties& gas,
+                                       const PressureSolveSettings& settings)
+    : grid_(grid), boundaries_(boundaries), gas_(gas), settings_(settings) {
+  for (int c = 0; c < 3; ++c) {
+    const int cells = grid.cells[c];
+    const bool periodic = side(boundaries, c, 0).kind == SideKind::periodic;
+    first_face_[c] = periodic || side(boundaries, c, 0).kind == SideKind::pressure ? 0 : 1;
+    end_face_[c] = periodic ? cells : side(boundaries, c, 1).kind == SideKind::pressure ? cells + 1 : cells;
+    flux_[c] = Field(face_points(grid, c), 0.0);
+  }
+  const auto n = static_cast<Eigen::Index>(grid.cell_count());
+  deficit_.resize(n);
+  correction_.resize(n);
+  jacobian_.resize(n, n);
+  cg_.setTolerance(settings.cg_tolerance);
+  cg_.setMaxIterations(settings.max_cg_iterations);
+}
+
+void PressureCorrection::update_velocities(GasFields& f, const std::array<Field, 3>& momentum, double dt) {
+  for (int c = 0; c < 3; ++c) {
+    Field& u = f.velocity[c];
+    const Field& eps = f.face_porosity[c];
+    const Field& beta = f.drag_coefficient[c];
+    const Field& p = f.pressure;
+    const Field& rho = f.density;
+    const Offset e = unit(c);
+    const double dt_over_h = dt / grid_.spacing_along(c);
+    const auto& n = u.points();
+    int lo[3] = {0, 0, 0}, hi[3] = {n[0], n[1], n[2]};
+    lo[c] = first_face_[c];
+    hi[c] = end_face_[c];
+    for (int k = lo[2]; k < hi[2]; ++k)
+      for (int j = lo[1]; j < hi[1]; ++j)
+        for (int i = lo[0]; i < hi[0]; ++i) {
+          const double rho_f = 0.5 * (rho(i - e.i, j - e.j, k - e.k) + rho(i, j, k));
+          const double gradient_term = dt_over_h * eps(i, j, k) * (p(i, j, k) - p(i - e.i, j - e.j, k - e.k));
+          u(i, j, k) = (momentum[c](i, j, k) - gradient_term) / (eps(i, j, k) * rho_f + dt * beta(i, j, k));  // eq. 2.18
+        }
+    fill_velocity_ghosts(u, c, boundaries_);
+  }
+}
+
+double PressureCorrection::deficit(const GasFields& f, const Field& old_mass, double dt) {
+  for (int c = 0; c < 3; ++c) {
+    const Field& u = f.velocity[c];
+    const Field& eps = f.face_porosity[c];
+    const Offset e = unit(c);
+    const auto& n = u.points();
+    for (int k = 0; k < n[2]; ++k)
+      for (int j = 0; j < n[1]; ++j)
+        for (int i = 0; i < n[0]; ++i) {
+          const double rho_f = 0.5 * (f.density(i - e.i, j - e.j, k - e.k) + f.density(i, j, k));
+          flux_[c](i, j, k) = eps(i, j, k) * rho_f * u(i, j, k);
+        }
+  }
+  const auto& cells = grid_.cells;
+  double largest = 0.0;
+  Eigen::Index q = 0;
+  for (int k = 0; k < cells[2]; ++k)
+    for (int j = 0; j < cells[1]; ++j)
+      for (int i = 0; i < cells[0]; ++i, ++q) {
+        const double mass = f.porosity(i, j, k) * f.density(i, j, k);
+        double d = (mass - old_mass(i, j, k)) / dt;  // eq. 2.19
+        for (int c = 0; c < 3; ++c) {
+          const Offset e = unit(c);
+          d += (flux_[c](i + e.i, j + e.j, k + e.k) - flux_[c](i, j, k)) / grid_.spacing_along(c);
+        }
+        deficit_[q] = d;
+        const double relative = std::abs(d) * dt / mass;
+        largest = std::isfinite(relative) ? std::max(largest, relative) : relative;
+        if (!std::isfinite(largest)) return largest;
+      }
+  return largest;
+}
+
+void PressureCorrection::build_jacobian(const GasFields& f, double dt) {
+  const auto& cells = grid_.cells;
+  auto number = [&](int i, int j, int k) {
+    return static_cast<Eigen::Index>(i + cells[0] * (j + static_cast<Eigen::Index>(cells[1]) * k));
+  };
+  triplets_.clear();
+  const double compressibility = gas_.compressibility();
+  for (int k = 0; k < cells[2]; ++k)
+    for (int j = 0; j < cells[1]; ++j)
+      for (int i = 0; i < cells[0]; ++i) triplets_.emplace_back(number(i, j, k), number(i, j, k), f.porosity(i, j, k) * compressibility / dt);
+  for (int c = 0; c < 3; ++c) {
+    const Field& eps = f.face_porosity[c];
+    const Field& beta = f.drag_coefficient[c];
+    const Offset e = unit(c);
+    const double h = grid_.spacing_along(c);
+    const auto& n = f.velocity[c].points();
+    int lo[3] = {0, 0, 0}, hi[3] = {n[0], n[1], n[2]};
+    lo[c] = first_face_[c];
+    hi[c] = end_face_[c];
+    for (int k = lo[2]; k < hi[2]; ++k)
+      for (int j = lo[1]; j < hi[1]; ++j)
+        for (int i = lo[0]; i < hi[0]; ++i) {
+          const double rho_f = 0.5 * (f.density(i - e.i, j - e.j, k - e.k) + f.density(i, j, k));
+          const double a = dt * eps(i, j, k) * eps(i, j, k) * rho_f / ((eps(i, j, k) * rho_f + dt * beta(i, j, k)) * h * h);
+          // The face's two cells; one beyond a pressure side is held (no unknown), one across a
+          // periodic side wraps round.
+          int below[3] = {i - e.i, j - e.j, k - e.k}, above[3] = {i, j, k};
+          const bool below_inside = below[c] >= 0 || side(boundaries_, c, 0).kind == SideKind::periodic;
+          const bool above_inside = above[c] < cells[c];
+          if (below[c] < 0) below[c] += cells[c];
+          if (below_inside && above_inside && below[c] == above[c]) continue;  // one periodic cell: no gradient
+          const Eigen::Index b = number(below[0], below[1], below[2]), t = number(above[0], above[1], above[2]);
+          if (below_inside) triplets_.emplace_back(b, b, a);
+          if (above_inside) triplets_.emplace_back(t, t, a);
+          if (below_inside && above_inside) {
+            triplets_.emplace_back(b, t, -a);
+            triplets_.emplace_back(t, b, -a);
+          }
+        }
+  }
+  jacobian_.setFromTriplets(triplets_.begin(), triplets_.end());
+  cg_.compute(jacobian_);
+  if (cg_.info() != Eigen::Success) {
+    throw SolverError("gas pressure solve: the incomplete-Cholesky factorisation of the Jacobian failed");
+  }
+}
+
+void PressureCorrection::solve(GasFields& f, const std::array<Field, 3>& momentum, const Field& old_mass, double dt,
+                               double time, GasStepReport& report) {
+  const auto& cells = grid_.cells;
+  for (int iteration = 0;; ++iteration) {
+    update_velocities(f, momentum, dt);
+    const double largest = deficit(f, old_mass, dt);
+    report.relative_deficit = largest;
+    report.newton_iterations = iteration;
+    if (!std::isfinite(largest)) {
+      throw SolverError("gas pressure solve at t = " + format_double(time) + " s: the mass deficit is not finite");
+    }
+    if (largest <= settings_.newton_tolerance) return;
+    if (iteration == settings_.max_newton_iterations) {
+      throw SolverError("gas pressure solve at t = " + format_double(time) + " s did not converge: relative mass deficit " +
+                        format_double(largest) + " after " + std::to_string(iteration) + " Newton iterations (tolerance " +
+                        format_double(settings_.newton_tolerance) + ")");
+    }
+    if (iteration == 0) build_jacobian(f, dt);
+    correction_ = cg_.solve(-deficit_);
+    report.cg_iterations += cg_.iterations();
+    if (cg_.info() != Eigen::Success && cg_.error() > 1e3 * settings_.cg_tolerance) {
+      throw SolverError("gas pressure solve at t = " + format_double(time) + " s: conjugate gradients stopped at relative residual " +
+                        format_double(cg_.error()) + " after " + std::to_string(cg_.iterations()) + " iterations");
+    }
+    Eigen::Index q = 0;
+    for (int k = 0; k < cells[2]; ++k)
+      for (int j = 0; j < cells[1]; ++j)
+        for (int i = 0; i < cells[0]; ++i, ++q) f.pressure(i, j, k) += correction_[q];
+    fill_pressure_ghosts(f.pressure, boundaries_, gas_.pressure);
+    for (std::size_t v = 0; v < f.density.values().size(); ++v) f.density.values()[v] = gas_.density(gas_.pressure + f.pressure.values()[v]);
+  }
+}
+
+}  // namespace nvs::dem::gas

@@ -1,0 +1,53 @@
+// The implicit half of a gas step (thesis eq. 2.18-2.21): given the explicit momentum A^n (with
+// gravity and the drag source alpha), the new pressure makes the mass deficit
+//   D = ([eps rho]^{n+1} - [eps rho]^n) / dt + div(eps rho u)^{n+1}            (eq. 2.19)
+// vanish, with u^{n+1} = (A^n - dt eps grad p^{n+1}) / (eps rho^{n+1} + dt beta) on every face
+// (eq. 2.18) and rho = p M / (R T). Newton's method on p (eq. 2.20-2.21): the Jacobian
+//   dD_c/dp_c = eps_c M/(R T dt) + sum_faces a_f,  dD_c/dp_n = -a_f,
+//   a_f = dt eps_f^2 rho_f / ((eps_f rho_f + dt beta_f) h^2),
+// keeps the pressure-gradient part of the flux and the density's own change (it drops the change
+// of the face density in the flux, a small term at low Mach number); it is symmetric and positive
+// definite, built and factorised at a step's first iteration only (as the thesis does), and each
+// correction is a conjugate-gradient solve with an incomplete-Cholesky preconditioner (Eigen).
+#pragma once
+
+#include "dem_reference/gas/gas_solver.hpp"
+
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCore>
+
+#include <vector>
+
+namespace nvs::dem::gas {
+
+class PressureCorrection {
+ public:
+  PressureCorrection(const GridShape& grid, const Boundaries& boundaries, const GasProperties& gas,
+                     const PressureSolveSettings& settings);
+  // Solves for the new pressure, density and velocities in `f` (their old values are the initial
+  // guess). `momentum` is A^n + dt alpha on each face; `old_mass` is [eps rho]^n of each cell.
+  void solve(GasFields& f, const std::array<Field, 3>& momentum, const Field& old_mass, double dt, double time,
+             GasStepReport& report);
+
+  // The faces of component c that carry a momentum equation: [low, high) along c.
+  int first_unknown_face(int c) const { return first_face_[c]; }
+  int end_unknown_face(int c) const { return end_face_[c]; }
+
+ private:
+  void update_velocities(GasFields& f, const std::array<Field, 3>& momentum, double dt);
+  double deficit(const GasFields& f, const Field& old_mass, double dt);  // fills deficit_, returns the largest relative one
+  void build_jacobian(const GasFields& f, double dt);
+
+  GridShape grid_;
+  Boundaries boundaries_;
+  GasProperties gas_;
+  PressureSolveSettings settings_;
+  int first_face_[3] = {0, 0, 0}, end_face_[3] = {0, 0, 0};
+  std::array<Field, 3> flux_;
+  Eigen::VectorXd deficit_, correction_;
+  Eigen::SparseMatrix<double> jacobian_;
+  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double>> cg_;
+  std::vector<Eigen::Triplet<double>> triplets_;
+};
+
+}  // namespace nvs::dem::gas

@@ -1,0 +1,77 @@
+// From a scene's [gas] table to a coupled gas solver (scene_gas.hpp).
+#include "dem_reference/scene_gas.hpp"
+
+#include "common/error.hpp"
+#include "common/number_format.hpp"
+
+#include <cmath>
+
+namespace nvs::dem {
+
+namespace {
+
+// Particle steps per gas step when the scene names neither a gas step nor a count.
+constexpr long long default_steps_per_gas_step = 50;
+// How close to a whole number of particle steps a gas time step must be.
+constexpr double whole_multiple_tolerance = 1e-9;
+
+gas::SideKind side_kind(const std::string& name) {
+  if (name == "no-slip") return gas::SideKind::no_slip;
+  if (name == "free-slip") return gas::SideKind::free_slip;
+  if (name == "periodic") return gas::SideKind::periodic;
+  if (name == "inflow") return gas::SideKind::inflow;
+  if (name == "pressure") return gas::SideKind::pressure;
+  throw InputError("unknown gas side kind '" + name + "'");
+}
+
+std::string where(const Scene& s) { return s.source.empty() ? std::string("scene") : s.source.string(); }
+
+}  // namespace
+
+long long steps_per_gas_step(const Scene& s, double dt) {
+  const GasSpec& g = *s.gas;
+  if (g.steps_per_gas_step) return *g.steps_per_gas_step;
+  if (!g.time_step) return default_steps_per_gas_step;
+  const double ratio = *g.time_step / dt;
+  const double whole = std::round(ratio);
+  if (whole < 1.0 || std::abs(ratio - whole) > whole_multiple_tolerance * ratio) {
+    throw InputError(where(s) + ": key 'gas.time_step': " + format_double(*g.time_step) +
+                     " s is not a whole multiple of the particle time step " + format_double(dt) + " s (ratio " +
+                     format_double(ratio) + ")");
+  }
+  return static_cast<long long>(whole);
+}
+
+std::unique_ptr<coupling::GasCoupling> build_gas_coupling(const Scene& s, double dt) {
+  const GasSpec& g = *s.gas;
+  if (!s.box) throw InputError(where(s) + ": table [gas]: the gas needs a [box] to fill");
+  if (g.coupling == "one-way") {
+    throw InputError(where(s) + ": key 'gas.coupling': one-way coupling is not in the engine yet (use two-way)");
+  }
+  const BoxSpec& box = *s.box;
+  if (norm(box.motion.amplitude) > 0.0 && !box.box_frame) {
+    throw InputError(where(s) + ": [gas] in a box that moves in the lab frame: set [box] frame = \"box\" (the gas is solved in the box's frame)");
+  }
+  gas::GridShape grid;
+  grid.cells = g.cells;
+  grid.lower = box.lower;
+  const Vec3 size = box.upper - box.lower;
+  grid.spacing = {size.x / g.cells[0], size.y / g.cells[1], size.z / g.cells[2]};
+  gas::Boundaries sides;
+  for (int k = 0; k < 6; ++k) {
+    sides[k].kind = side_kind(g.sides[k].kind);
+    sides[k].velocity = g.sides[k].velocity;
+    sides[k].pressure = g.sides[k].pressure.value_or(g.pressure);
+  }
+  gas::GasProperties air{g.viscosity, g.molar_mass, g.temperature, g.pressure};
+  gas::PressureSolveSettings solve;
+  solve.newton_tolerance = g.newton_tolerance;
+  solve.cg_tolerance = g.cg_tolerance;
+  coupling::CouplingSettings settings;
+  settings.closure = coupling::drag_closure_named(g.closure);
+  settings.steps_per_gas_step = steps_per_gas_step(s, dt);
+  settings.particle_time_step = dt;
+  return std::make_unique<coupling::GasCoupling>(gas::GasSolver(grid, sides, air, solve), settings);
+}
+
+}  // namespace nvs::dem

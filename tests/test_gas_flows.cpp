@@ -1,0 +1,166 @@
+// The gas phase and its coupling on textbook flows (validation/gas_validation.hpp, small versions of
+// `nvs validate packed-bed | settling | gas-conservation | box-frame | channel`), each against an
+// independent value: Ergun's equation, a drag law's terminal velocity, conservation of mass and
+// momentum, hydrostatics in an accelerated frame, Poiseuille's parabola. Then the engine with gas:
+// restart and thread count bit for bit, and the errors a bad gas gives.
+#include "cli_sandbox.hpp"
+#include "dem_reference/coupling/drag_closures.hpp"
+#include "dem_reference/gas/gas_solver.hpp"
+#include "common/error.hpp"
+#include "validation/gas_validation.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+
+using namespace nvs::test;
+namespace gas = nvs::dem::gas;
+
+TEST_CASE("gas: a fixed bed's pressure drop follows Ergun's equation", "[gas][validation]") {
+  nvs::validation::PackedBedOptions o;
+  o.velocities = {0.05, 0.4};
+  o.layers = 8;
+  const auto r = nvs::validation::validate_packed_bed(o);
+  CHECK(r.porosity == Approx(1.0 - M_PI / 6.0).epsilon(1e-12));  // simple cubic packing
+  REQUIRE(r.rel_error.size() == 2);
+  CHECK(r.max_rel_error < 1e-3);
+  // The inertial term matters at the higher velocity: the drop is not linear in U.
+  CHECK(r.pressure_drop_per_length[1] / r.pressure_drop_per_length[0] > 1.1 * 8.0);
+}
+
+TEST_CASE("gas: a bead settling in still air reaches its drag law's terminal velocity", "[gas][validation]") {
+  nvs::validation::SettlingOptions o;
+  const auto cases = nvs::validation::validate_settling(o, {"stokes", "schiller-naumann"});
+  REQUIRE(cases.size() == 2);
+  for (const auto& c : cases) {
+    INFO(c.closure << ": " << c.terminal_velocity << " against " << c.expected);
+    CHECK(c.rel_error < 0.01);
+  }
+  // At Re ~ 0.6 the two laws differ by ~10 %: the test tells them apart.
+  CHECK(cases[1].expected < 0.95 * cases[0].expected);
+}
+
+TEST_CASE("gas: mass in a closed box and momentum of gas and beads are conserved", "[gas][validation]") {
+  nvs::validation::ConservationOptions o;
+  o.gas_steps = 1000;
+  const auto r = nvs::validation::validate_gas_conservation(o);
+  CHECK(r.gas_mass_rel_drift < 1e-12);
+  CHECK(r.momentum_rel_drift < 1e-12);
+  CHECK(r.momentum_exchanged > 1e-3);  // the beads gave the gas a share of their momentum
+}
+
+TEST_CASE("gas: the shaken box in its own frame is hydrostatic in g - a_box", "[gas][validation]") {
+  nvs::validation::BoxFrameOptions o;
+  o.periods = 2;
+  const auto r = nvs::validation::validate_box_frame(o);
+  CHECK(r.max_pressure_gradient_rel_error < 1e-3);
+  // The gas moves only by the column's compressible redistribution, a omega^3 H^2 / (8 c^2).
+  CHECK(r.max_gas_speed > 0.8 * r.estimated_speed);
+  CHECK(r.max_gas_speed < 1.5 * r.estimated_speed);
+}
+
+TEST_CASE("gas: channel flow develops Poiseuille's profile, to second order in the cell size", "[gas][validation]") {
+  nvs::validation::ChannelOptions o;
+  o.length = 0.02;
+  o.height = 2e-3;
+  o.nx = 40;
+  o.nz = 8;
+  o.time_step = 5e-4;
+  o.steps = 600;
+  const auto coarse = nvs::validation::validate_channel(o);
+  o.nz = 16;
+  o.nx = 80;
+  o.time_step = 1.25e-4;
+  o.steps = 2400;
+  const auto fine = nvs::validation::validate_channel(o);
+  INFO("errors " << coarse.profile_rel_error << " and " << fine.profile_rel_error);
+  CHECK(coarse.developed_fraction > 4.0);
+  CHECK(coarse.profile_rel_error < 0.03);
+  CHECK(fine.profile_rel_error < coarse.profile_rel_error / 3.0);
+}
+
+TEST_CASE("gas: an explicit step beyond its stability limit is a solver error that says so", "[gas]") {
+  gas::GridShape grid;
+  grid.cells = {2, 2, 4};
+  grid.spacing = {1e-5, 1e-5, 1e-5};
+  gas::GasSolver solver(grid, gas::Boundaries{}, gas::GasProperties{});
+  CHECK_THROWS_WITH(solver.step(1e-4, {}), Catch::Matchers::Contains("viscous number"));
+  CHECK_THROWS_AS(nvs::dem::coupling::drag_closure_named("stoke"), nvs::InputError);
+}
+
+namespace {
+
+// 120 beads poured into a closed 4 x 4 x 8 mm box with air: the engine with the gas in its step.
+std::string air_box(const std::string& gas_extra) {
+  return R"(name = "air test box"
+t_end = 0.004
+time_step = 2e-6
+[material]
+e_n = 0.8
+e_t = 0.5
+mu = 0.3
+k_n = 20.0
+[fill]
+count = 120
+diameter = 0.5e-3
+lower = [0.0, 0.0, 0.0]
+upper = [4e-3, 4e-3, 8e-3]
+jitter = 0.5
+velocity_sd = 0.05
+seed = 5
+[box]
+lower = [0.0, 0.0, 0.0]
+upper = [4e-3, 4e-3, 8e-3]
+[gas]
+cells = [4, 4, 8]
+steps_per_gas_step = 10
+)" + gas_extra + R"(
+[output]
+checkpoint_every = 0.002
+)";
+}
+
+}  // namespace
+
+TEST_CASE("gas in the engine: restart and 1 or 2 threads bit for bit, gas snapshots, energy balance", "[gas][cli]") {
+  Sandbox box;
+  const auto scene = box.write("air.toml", air_box(""));
+  const auto full = box.nvs("dem run " + quoted(scene) + " --out " + quoted(box.dir / "full") + " --json");
+  INFO(full.err);
+  REQUIRE(full.status == 0);
+  const auto j = nlohmann::json::parse(full.out);
+  REQUIRE(j.contains("gas"));
+  CHECK(j["gas"]["steps"] == 200);
+  CHECK(fs::exists(box.dir / "full" / "gas.pvd"));
+  // The air slows the falling beads: the gas does negative work on them.
+  CHECK(j["energy_end"]["gas_work"].get<double>() < 0.0);
+  REQUIRE(box.nvs("dem run " + quoted(scene) + " --out " + quoted(box.dir / "half") + " --t-end 0.002").status == 0);
+  const auto rest = box.nvs("dem run " + quoted(scene) + " --out " + quoted(box.dir / "rest") + " --restart " +
+                            quoted(box.dir / "half" / "checkpoint.bin"));
+  INFO(rest.err);
+  REQUIRE(rest.status == 0);
+  CHECK(read_text(box.dir / "rest" / "checkpoint.bin") == read_text(box.dir / "full" / "checkpoint.bin"));
+  REQUIRE(box.nvs("dem run " + quoted(scene) + " --out " + quoted(box.dir / "two") + " --threads 2").status == 0);
+  CHECK(read_text(box.dir / "two" / "checkpoint.bin") == read_text(box.dir / "full" / "checkpoint.bin"));
+}
+
+TEST_CASE("gas in the engine: bad gas steps exit 2, a failed pressure solve exits 3 keeping the checkpoint", "[gas][cli][input]") {
+  Sandbox box;
+  std::string text = air_box("");
+  text.replace(text.find("steps_per_gas_step = 10"), 23, "time_step = 2.5e-5");
+  const auto off = box.nvs("dem run " + quoted(box.write("off.toml", text)) + " --out " + quoted(box.dir / "off"));
+  CHECK(off.status == 2);
+  CHECK_THAT(off.err, Catch::Matchers::Contains("gas.time_step") && Catch::Matchers::Contains("whole multiple"));
+  const auto one_way = box.nvs("dem run " + quoted(box.write("oneway.toml", air_box("coupling = \"one-way\""))) + " --out " + quoted(box.dir / "o"));
+  CHECK(one_way.status == 2);
+  CHECK_THAT(one_way.err, Catch::Matchers::Contains("one-way"));
+  // A run to its first checkpoint, then a restart that cannot meet its Newton tolerance.
+  REQUIRE(box.nvs("dem run " + quoted(box.write("good.toml", air_box(""))) + " --out " + quoted(box.dir / "run") + " --t-end 0.002").status == 0);
+  const std::string kept = read_text(box.dir / "run" / "checkpoint.bin");
+  const auto failed = box.nvs("dem run " + quoted(box.write("strict.toml", air_box("newton_tolerance = 1e-300"))) + " --out " +
+                              quoted(box.dir / "run") + " --restart " + quoted(box.dir / "run" / "checkpoint.bin"));
+  CHECK(failed.status == 3);
+  CHECK_THAT(failed.err, Catch::Matchers::Contains("gas step 1") && Catch::Matchers::Contains("did not converge") &&
+                             Catch::Matchers::Contains("relative mass deficit"));
+  CHECK(read_text(box.dir / "run" / "checkpoint.bin") == kept);
+}
