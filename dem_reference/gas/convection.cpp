@@ -18,11 +18,6 @@ inline double van_leer(double up, double centre, double down) {
   return centre + behind * ahead / (behind + ahead);
 }
 
-struct Offset {
-  int i, j, k;
-};
-inline Offset unit(int axis) { return {axis == 0, axis == 1, axis == 2}; }
-
 }  // namespace
 
 void mass_fluxes(const GasFields& f, const Field& density, std::array<Field, 3>& flux) {

@@ -17,10 +17,6 @@ namespace nvs::dem::gas {
 
 namespace {
 
-struct Offset {
-  int i, j, k;
-};
-inline Offset unit(int axis) { return {axis == 0, axis == 1, axis == 2}; }
 double component(const Vec3& v, int c) { return c == 0 ? v.x : c == 1 ? v.y : v.z; }
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

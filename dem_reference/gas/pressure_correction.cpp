@@ -10,15 +10,6 @@
 
 namespace nvs::dem::gas {
 
-namespace {
-
-struct Offset {
-  int i, j, k;
-};
-inline Offset unit(int axis) { return {axis == 0, axis == 1, axis == 2}; }
-
-}  // namespace
-
 PressureCorrection::PressureCorrection(const GridShape& grid, const Boundaries& boundaries, const GasProperties& gas,
                                        const PressureSolveSettings& settings)
     : grid_(grid), boundaries_(boundaries), gas_(gas), settings_(settings) {

@@ -52,6 +52,12 @@ class Field {
   std::vector<double> values_;
 };
 
+// One step along an axis, as index offsets (i, j, k).
+struct Offset {
+  int i, j, k;
+};
+inline Offset unit(int axis) { return {axis == 0, axis == 1, axis == 2}; }
+
 // The points of the faces normal to `axis`: one more than the cells along it.
 inline std::array<int, 3> face_points(const GridShape& g, int axis) {
   std::array<int, 3> n = g.cells;

@@ -8,15 +8,6 @@
 
 namespace nvs::dem::gas {
 
-namespace {
-
-struct Offset {
-  int i, j, k;
-};
-inline Offset unit(int axis) { return {axis == 0, axis == 1, axis == 2}; }
-
-}  // namespace
-
 void add_viscous_stress(const GridShape& g, const GasFields& f, double mu, int c, Field& rate) {
   const Field& uc = f.velocity[c];
   const Field& eps = f.porosity_old;
