@@ -23,6 +23,7 @@ if [ "${1:-}" = "--bench" ]; then
     python3-scipy  # bench/scipy_baseline.py
     lammps         # lmp with the GRANULAR package (pair gran/hooke/history), bench/dem-vs-lammps
     openmpi-bin    # mpirun for its 2-rank LAMMPS run (lammps pulls it in; the script calls it directly)
+    openfoam       # OpenFOAM v1912: blockMesh and rhoPimpleFoam for bench/gas-vs-openfoam
   )
 fi
 
