@@ -2,6 +2,7 @@
 # Installs, from Debian 12's packages, exactly what the nvs build, tests and figures need.
 # A no-op when everything is present: it asks apt only for the packages that are missing.
 # With --bench it adds what the benchmarks compare against (python3-scipy for the SciPy baseline,
+# OpenFOAM for bench/gas-vs-openfoam,
 # LAMMPS and an MPI launcher for bench/dem-vs-lammps).
 set -euo pipefail
 
