@@ -37,7 +37,7 @@ void mass_fluxes(const GasFields& f, const Field& density, std::array<Field, 3>&
     for (int k = lo[2]; k < hi[2]; ++k)
       for (int j = lo[1]; j < hi[1]; ++j)
         for (int i = lo[0]; i < hi[0]; ++i) {
-          const double rho = 0.5 * (density(i - e.i, j - e.j, k - e.k) + density(i, j, k));
+          const double rho = on_face(density, e, i, j, k);
           flux[d](i, j, k) = eps(i, j, k) * rho * u(i, j, k);
         }
   }

@@ -93,7 +93,7 @@ GasStepReport GasSolver::step(double dt, const Vec3& g, double time) {
     for (int k = 0; k < n[2]; ++k)
       for (int j = 0; j < n[1]; ++j)
         for (int i = 0; i < n[0]; ++i) {
-          const double rho_f = 0.5 * (fields_.density(i - e.i, j - e.j, k - e.k) + fields_.density(i, j, k));
+          const double rho_f = on_face(fields_.density, e, i, j, k);
           const double eps_rho = eps(i, j, k) * rho_f;
           a(i, j, k) = eps_rho * u(i, j, k) + dt * (a(i, j, k) + eps_rho * gc + alpha(i, j, k));
         }
@@ -155,7 +155,7 @@ Vec3 GasSolver::momentum() const {
     for (int k = 0; k < hi[2]; ++k)
       for (int j = 0; j < hi[1]; ++j)
         for (int i = 0; i < hi[0]; ++i) {
-          const double rho_f = 0.5 * (fields_.density(i - e.i, j - e.j, k - e.k) + fields_.density(i, j, k));
+          const double rho_f = on_face(fields_.density, e, i, j, k);
           sum[c] += eps(i, j, k) * rho_f * u(i, j, k);
         }
   }

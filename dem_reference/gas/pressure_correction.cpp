@@ -37,17 +37,10 @@ void PressureCorrection::update_velocities(GasFields& f, const std::array<Field,
     const Field& rho = f.density;
     const Offset e = unit(c);
     const double dt_over_h = dt / grid_.spacing_along(c);
-    const auto& n = u.points();
-    int lo[3] = {0, 0, 0}, hi[3] = {n[0], n[1], n[2]};
-    lo[c] = first_face_[c];
-    hi[c] = end_face_[c];
-    for (int k = lo[2]; k < hi[2]; ++k)
-      for (int j = lo[1]; j < hi[1]; ++j)
-        for (int i = lo[0]; i < hi[0]; ++i) {
-          const double rho_f = 0.5 * (rho(i - e.i, j - e.j, k - e.k) + rho(i, j, k));
-          const double gradient_term = dt_over_h * eps(i, j, k) * (p(i, j, k) - p(i - e.i, j - e.j, k - e.k));
-          u(i, j, k) = (momentum[c](i, j, k) - gradient_term) / (eps(i, j, k) * rho_f + dt * beta(i, j, k));  // eq. 2.18
-        }
+    for_each_unknown_face(c, [&](int i, int j, int k) {
+      const double gradient_term = dt_over_h * eps(i, j, k) * (p(i, j, k) - p(i - e.i, j - e.j, k - e.k));
+      u(i, j, k) = (momentum[c](i, j, k) - gradient_term) / (eps(i, j, k) * on_face(rho, e, i, j, k) + dt * beta(i, j, k));  // eq. 2.18
+    });
     fill_velocity_ghosts(u, c, boundaries_);
   }
 }
@@ -61,7 +54,7 @@ double PressureCorrection::deficit(const GasFields& f, const Field& old_mass, do
     for (int k = 0; k < n[2]; ++k)
       for (int j = 0; j < n[1]; ++j)
         for (int i = 0; i < n[0]; ++i) {
-          const double rho_f = 0.5 * (f.density(i - e.i, j - e.j, k - e.k) + f.density(i, j, k));
+          const double rho_f = on_face(f.density, e, i, j, k);
           flux_[c](i, j, k) = eps(i, j, k) * rho_f * u(i, j, k);
         }
   }
@@ -100,30 +93,24 @@ void PressureCorrection::build_jacobian(const GasFields& f, double dt) {
     const Field& beta = f.drag_coefficient[c];
     const Offset e = unit(c);
     const double h = grid_.spacing_along(c);
-    const auto& n = f.velocity[c].points();
-    int lo[3] = {0, 0, 0}, hi[3] = {n[0], n[1], n[2]};
-    lo[c] = first_face_[c];
-    hi[c] = end_face_[c];
-    for (int k = lo[2]; k < hi[2]; ++k)
-      for (int j = lo[1]; j < hi[1]; ++j)
-        for (int i = lo[0]; i < hi[0]; ++i) {
-          const double rho_f = 0.5 * (f.density(i - e.i, j - e.j, k - e.k) + f.density(i, j, k));
-          const double a = dt * eps(i, j, k) * eps(i, j, k) * rho_f / ((eps(i, j, k) * rho_f + dt * beta(i, j, k)) * h * h);
-          // The face's two cells; one beyond a pressure side is held (no unknown), one across a
-          // periodic side wraps round.
-          int below[3] = {i - e.i, j - e.j, k - e.k}, above[3] = {i, j, k};
-          const bool below_inside = below[c] >= 0 || side(boundaries_, c, 0).kind == SideKind::periodic;
-          const bool above_inside = above[c] < cells[c];
-          if (below[c] < 0) below[c] += cells[c];
-          if (below_inside && above_inside && below[c] == above[c]) continue;  // one periodic cell: no gradient
-          const Eigen::Index b = number(below[0], below[1], below[2]), t = number(above[0], above[1], above[2]);
-          if (below_inside) triplets_.emplace_back(b, b, a);
-          if (above_inside) triplets_.emplace_back(t, t, a);
-          if (below_inside && above_inside) {
-            triplets_.emplace_back(b, t, -a);
-            triplets_.emplace_back(t, b, -a);
-          }
-        }
+    for_each_unknown_face(c, [&](int i, int j, int k) {
+      const double rho_f = on_face(f.density, e, i, j, k);
+      const double a = dt * eps(i, j, k) * eps(i, j, k) * rho_f / ((eps(i, j, k) * rho_f + dt * beta(i, j, k)) * h * h);
+      // The face's two cells; one beyond a pressure side is held (no unknown), one across a
+      // periodic side wraps round.
+      int below[3] = {i - e.i, j - e.j, k - e.k}, above[3] = {i, j, k};
+      const bool below_inside = below[c] >= 0 || side(boundaries_, c, 0).kind == SideKind::periodic;
+      const bool above_inside = above[c] < cells[c];
+      if (below[c] < 0) below[c] += cells[c];
+      if (below_inside && above_inside && below[c] == above[c]) return;  // one periodic cell: no gradient
+      const Eigen::Index b = number(below[0], below[1], below[2]), t = number(above[0], above[1], above[2]);
+      if (below_inside) triplets_.emplace_back(b, b, a);
+      if (above_inside) triplets_.emplace_back(t, t, a);
+      if (below_inside && above_inside) {
+        triplets_.emplace_back(b, t, -a);
+        triplets_.emplace_back(t, b, -a);
+      }
+    });
   }
   jacobian_.setFromTriplets(triplets_.begin(), triplets_.end());
   cg_.compute(jacobian_);

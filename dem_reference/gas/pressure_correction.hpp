@@ -29,11 +29,17 @@ class PressureCorrection {
   void solve(GasFields& f, const std::array<Field, 3>& momentum, const Field& old_mass, double dt, double time,
              GasStepReport& report);
 
-  // The faces of component c that carry a momentum equation: [low, high) along c.
-  int first_unknown_face(int c) const { return first_face_[c]; }
-  int end_unknown_face(int c) const { return end_face_[c]; }
-
  private:
+  // visit(i, j, k) for every face of component c that carries a momentum equation.
+  template <class Visit>
+  void for_each_unknown_face(int c, const Visit& visit) const {
+    int lo[3] = {0, 0, 0}, hi[3] = {grid_.cells[0], grid_.cells[1], grid_.cells[2]};
+    lo[c] = first_face_[c];
+    hi[c] = end_face_[c];
+    for (int k = lo[2]; k < hi[2]; ++k)
+      for (int j = lo[1]; j < hi[1]; ++j)
+        for (int i = lo[0]; i < hi[0]; ++i) visit(i, j, k);
+  }
   void update_velocities(GasFields& f, const std::array<Field, 3>& momentum, double dt);
   double deficit(const GasFields& f, const Field& old_mass, double dt);  // fills deficit_, returns the largest relative one
   void build_jacobian(const GasFields& f, double dt);

@@ -58,6 +58,12 @@ struct Offset {
 };
 inline Offset unit(int axis) { return {axis == 0, axis == 1, axis == 2}; }
 
+// A cell-centred value on the face (i, j, k) of the axis whose step is e: the mean of the face's
+// two cells (the face density of eq. 2.18-2.19, rho_f).
+inline double on_face(const Field& cells, const Offset& e, int i, int j, int k) {
+  return 0.5 * (cells(i - e.i, j - e.j, k - e.k) + cells(i, j, k));
+}
+
 // The points of the faces normal to `axis`: one more than the cells along it.
 inline std::array<int, 3> face_points(const GridShape& g, int axis) {
   std::array<int, 3> n = g.cells;
