@@ -8,6 +8,7 @@
 #include "chladni_theory/trajectory_prediction.hpp"
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
+#include "common/elapsed.hpp"
 #include "common/atomic_file.hpp"
 #include "common/csv_table.hpp"
 #include "common/figures.hpp"
@@ -27,10 +28,6 @@ namespace fs = std::filesystem;
 
 // Quadrature tolerance of the numerical cycle average that checks eq. 6.6.
 constexpr double check_average_rel_tol = 1e-10;
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 void add_mode_options(CLI::App* verb, PlateMode& mode, bool& allow_above_1) {
   verb->add_option("--k", mode.k, "half-wavelengths along x")->required();

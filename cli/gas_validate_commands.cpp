@@ -4,6 +4,7 @@
 // with --json.
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
+#include "common/elapsed.hpp"
 #include "common/atomic_file.hpp"
 #include "common/csv_table.hpp"
 #include "common/figures.hpp"
@@ -17,10 +18,6 @@
 namespace nvs::cli {
 
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 void write_table(const std::string& out, const std::string& name, const std::vector<std::string>& header,
                  const std::vector<std::vector<double>>& columns) {

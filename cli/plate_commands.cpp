@@ -6,6 +6,7 @@
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
 #include "cli/plate_options.hpp"
+#include "common/elapsed.hpp"
 #include "common/units.hpp"
 #include "plate_mechanics/bending_ratio.hpp"
 #include "plate_mechanics/deflection.hpp"
@@ -24,10 +25,6 @@ namespace {
 using namespace nvs::plate;
 
 constexpr double default_series_tol = 1e-12;
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 void require_converged(const SeriesDeflection& d, double tol, const std::string& what) {
   if (!d.converged) {

@@ -1,6 +1,7 @@
 #include "validation/dem_validation.hpp"
 
 #include "chladni_theory/trajectory_prediction.hpp"
+#include "common/elapsed.hpp"
 #include "common/random_streams.hpp"
 #include "common/units.hpp"
 #include "dem_reference/scene.hpp"
@@ -20,10 +21,6 @@ constexpr double glass_density = 2500.0;  // kg/m^3
 constexpr double bead_diameter = 1e-3;    // m
 constexpr double impact_speed = 1.0;      // m/s, relative
 constexpr int restitution_phases = 16;   // contact openings spread over one time step
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 std::size_t index_of(const dem::Particles& p, std::int64_t id) {
   for (std::size_t i = 0; i < p.size(); ++i) {

@@ -1,6 +1,7 @@
 // The exchange between particles and gas at a gas step (gas_coupling.hpp).
 #include "dem_reference/coupling/gas_coupling.hpp"
 
+#include "common/elapsed.hpp"
 #include "common/error.hpp"
 
 #include <algorithm>
@@ -22,10 +23,6 @@ double interpolate(const gas::Field& f, const NodeWeights& w) {
 
 void deposit(gas::Field& f, const NodeWeights& w, double amount) {
   for (int q = 0; q < 8; ++q) f.values()[w.index[q]] += w.weight[q] * amount;
-}
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // becoming the old.
 #include "dem_reference/gas/gas_solver.hpp"
 
+#include "common/elapsed.hpp"
 #include "common/error.hpp"
 #include "dem_reference/gas/explicit_terms.hpp"
 #include "dem_reference/gas/pressure_correction.hpp"
@@ -18,10 +19,6 @@ namespace nvs::dem::gas {
 namespace {
 
 double component(const Vec3& v, int c) { return c == 0 ? v.x : c == 1 ? v.y : v.z; }
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 }  // namespace
 
 GasSolver::GasSolver(const GridShape& grid, const Boundaries& boundaries, const GasProperties& gas,
