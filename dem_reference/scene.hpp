@@ -96,7 +96,7 @@ struct GasSpec {
   std::optional<long long> steps_per_gas_step;  // the same given as a count (at most one of the two)
   std::array<GasSideSpec, 6> sides;    // x-, x+, y-, y+, z-, z+ (table [gas.sides], keys x_low, x_high, ...)
   double newton_tolerance = 1e-13;     // relative mass deficit per cell and step
-  double cg_tolerance = 1e-9;
+  double cg_tolerance = 1e-12;        // the tightest relative residual of a linear solve
 };
 
 struct OutputSpec {

@@ -29,7 +29,7 @@ struct PressureSolveSettings {
   // Newton stops when every cell's mass deficit over a step, |D| dt / (eps rho), is below this.
   double newton_tolerance = 1e-13;
   int max_newton_iterations = 30;
-  double cg_tolerance = 1e-9;  // relative residual of each linear solve
+  double cg_tolerance = 1e-12;  // the tightest relative residual asked of a linear solve (each asks what its Newton iteration needs)
   int max_cg_iterations = 2000;
 };
 

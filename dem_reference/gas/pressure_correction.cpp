@@ -5,6 +5,7 @@
 #include "common/error.hpp"
 #include "common/number_format.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -24,7 +25,6 @@ PressureCorrection::PressureCorrection(const GridShape& grid, const Boundaries& 
   deficit_.resize(n);
   correction_.resize(n);
   jacobian_.resize(n, n);
-  cg_.setTolerance(settings.cg_tolerance);
   cg_.setMaxIterations(settings.max_cg_iterations);
 }
 
@@ -112,6 +112,27 @@ void PressureCorrection::build_jacobian(const GasFields& f, double dt) {
       }
     });
   }
+  // Through an inflow side the flux eps rho U changes with the density of the cell inside (its
+  // ghost mirrors it): small against the diagonal, but the smooth modes of the pressure are held
+  // only by the compressibility, and without it Newton gained but 1e-3 an iteration there.
+  for (int c = 0; c < 3; ++c) {
+    const Offset e = unit(c);
+    for (int high = 0; high < 2; ++high) {
+      const Side& s = side(boundaries_, c, high);
+      if (s.kind != SideKind::inflow) continue;
+      const double u = c == 0 ? s.velocity.x : c == 1 ? s.velocity.y : s.velocity.z;
+      const double sign = high ? 1.0 : -1.0;  // an outward flux adds to the cell's deficit
+      int lo[3] = {0, 0, 0}, hi[3] = {cells[0], cells[1], cells[2]};
+      lo[c] = high ? cells[c] - 1 : 0;
+      hi[c] = lo[c] + 1;
+      for (int k = lo[2]; k < hi[2]; ++k)
+        for (int j = lo[1]; j < hi[1]; ++j)
+          for (int i = lo[0]; i < hi[0]; ++i) {
+            const double eps_face = f.face_porosity[c](i + high * e.i, j + high * e.j, k + high * e.k);
+            triplets_.emplace_back(number(i, j, k), number(i, j, k), sign * eps_face * compressibility * u / grid_.spacing_along(c));
+          }
+    }
+  }
   jacobian_.setFromTriplets(triplets_.begin(), triplets_.end());
   cg_.compute(jacobian_);
   if (cg_.info() != Eigen::Success) {
@@ -137,9 +158,16 @@ void PressureCorrection::solve(GasFields& f, const std::array<Field, 3>& momentu
                         format_double(settings_.newton_tolerance) + ")");
     }
     if (iteration == 0) build_jacobian(f, dt);
+    // Each correction is solved only as far as this iteration needs: to bring the largest deficit
+    // from `largest` under the tolerance, the residual's 2-norm must fall by newton_tolerance /
+    // largest, and by 1/sqrt(cells) more, as the largest entry can be that far above the 2-norm's
+    // share. Never tighter than cg_tolerance.
+    const double wanted = settings_.newton_tolerance / (largest * std::sqrt(static_cast<double>(deficit_.size())));
+    const double tolerance = std::clamp(wanted, settings_.cg_tolerance, loosest_cg_tolerance);
+    cg_.setTolerance(tolerance);
     correction_ = cg_.solve(-deficit_);
     report.cg_iterations += cg_.iterations();
-    if (cg_.info() != Eigen::Success && cg_.error() > 1e3 * settings_.cg_tolerance) {
+    if (cg_.info() != Eigen::Success && cg_.error() > 1e3 * tolerance) {
       throw SolverError("gas pressure solve at t = " + format_double(time) + " s: conjugate gradients stopped at relative residual " +
                         format_double(cg_.error()) + " after " + std::to_string(cg_.iterations()) + " iterations");
     }

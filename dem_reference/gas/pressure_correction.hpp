@@ -5,10 +5,12 @@
 // (eq. 2.18) and rho = p M / (R T). Newton's method on p (eq. 2.20-2.21): the Jacobian
 //   dD_c/dp_c = eps_c M/(R T dt) + sum_faces a_f,  dD_c/dp_n = -a_f,
 //   a_f = dt eps_f^2 rho_f / ((eps_f rho_f + dt beta_f) h^2),
-// keeps the pressure-gradient part of the flux and the density's own change (it drops the change
-// of the face density in the flux, a small term at low Mach number); it is symmetric and positive
-// definite, built and factorised at a step's first iteration only (as the thesis does), and each
-// correction is a conjugate-gradient solve with an incomplete-Cholesky preconditioner (Eigen).
+// keeps the pressure-gradient part of the flux, the density's own change and the density's change
+// of the flux through inflow sides (it drops the change of the face density in the drag's
+// denominator, where particles are: the flux is exact in p without them); it is symmetric and
+// positive definite, built and factorised at a step's first iteration only (as the thesis does),
+// and each correction is a conjugate-gradient solve with an incomplete-Cholesky preconditioner
+// (Eigen), taken only as far as the iteration needs.
 #pragma once
 
 #include "dem_reference/gas/gas_solver.hpp"
@@ -30,6 +32,8 @@ class PressureCorrection {
              GasStepReport& report);
 
  private:
+  // The loosest relative residual asked of a correction's linear solve.
+  static constexpr double loosest_cg_tolerance = 0.1;
   // visit(i, j, k) for every face of component c that carries a momentum equation.
   template <class Visit>
   void for_each_unknown_face(int c, const Visit& visit) const {
