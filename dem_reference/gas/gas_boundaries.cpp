@@ -5,6 +5,9 @@
 
 #include "common/error.hpp"
 
+#include <cstddef>
+#include <vector>
+
 namespace nvs::dem::gas {
 
 namespace {
@@ -34,40 +37,31 @@ void extend(Field& f, int axis, int high, const Rule& rule, int period) {
   }
   lo[axis] = 0;
   hi[axis] = 1;
+  // Each line along `axis` through the padded lattice: its point 0 at `base`, a step of `stride`.
+  std::vector<double>& values = f.values();
+  const auto stride = static_cast<std::ptrdiff_t>(f.stride(axis));
+  // The source of ghost m (what it copies or mirrors), along the axis.
+  int source[ghost_layers];
+  for (int m = 0; m < ghost_layers; ++m) {
+    const int ghost = high ? last + 1 + m : -1 - m;
+    switch (rule.extension) {
+      case Extension::periodic: source[m] = high ? ghost - period : ghost + period; break;
+      case Extension::mirror_cells: source[m] = high ? last - m : m; break;
+      case Extension::mirror_points: source[m] = high ? last - 1 - m : 1 + m; break;
+      case Extension::constant: source[m] = high ? last : 0; break;
+    }
+  }
+  const bool mirrored = rule.extension == Extension::mirror_cells || rule.extension == Extension::mirror_points;
   for (int k = lo[2]; k < hi[2]; ++k) {
     for (int j = lo[1]; j < hi[1]; ++j) {
       for (int i = lo[0]; i < hi[0]; ++i) {
-        int at[3] = {i, j, k};
-        auto value_at = [&](int along) -> double {
-          int p[3] = {at[0], at[1], at[2]};
-          p[axis] = along;
-          return f(p[0], p[1], p[2]);
-        };
-        auto set_at = [&](int along, double v) {
-          int p[3] = {at[0], at[1], at[2]};
-          p[axis] = along;
-          f(p[0], p[1], p[2]) = v;
-        };
+        double* line = values.data() + f.index(i, j, k);
         // Along a periodic axis of faces the point `period` is the first point again.
-        if (rule.extension == Extension::periodic && high && last >= period) set_at(period, value_at(0));
+        if (rule.extension == Extension::periodic && high && last >= period) line[period * stride] = line[0];
         for (int m = 0; m < ghost_layers; ++m) {
           const int ghost = high ? last + 1 + m : -1 - m;
-          double v = 0.0;
-          switch (rule.extension) {
-            case Extension::periodic:
-              v = value_at(high ? ghost - period : ghost + period);
-              break;
-            case Extension::mirror_cells:
-              v = rule.sign * value_at(high ? last - m : m) + rule.offset;
-              break;
-            case Extension::mirror_points:
-              v = rule.sign * value_at(high ? last - 1 - m : 1 + m) + rule.offset;
-              break;
-            case Extension::constant:
-              v = value_at(high ? last : 0);
-              break;
-          }
-          set_at(ghost, v);
+          const double v = line[source[m] * stride];
+          line[ghost * stride] = mirrored ? rule.sign * v + rule.offset : v;
         }
       }
     }
