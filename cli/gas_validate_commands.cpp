@@ -64,6 +64,40 @@ void add_gas_validate_commands(CLI::App& validate) {
     });
   }
   {
+    struct Args { validation::FluidisationOptions o; std::string out; bool json = false; };
+    auto a = std::make_shared<Args>();
+    auto* v = validate.add_subcommand("fluidisation", "a bed of 0.5 mm glass beads under a stepped inflow: the pressure drop's plateau and u_mf");
+    v->add_option("--particles", a->o.particles, "beads in the bed");
+    v->add_option("--width", a->o.width, "width of the square column (m)");
+    v->add_option("--height", a->o.height, "height of the column (m)");
+    v->add_option("--levels", a->o.levels, "inflow steps");
+    v->add_option("--level-time", a->o.level_time, "time per step (s); its second half is averaged");
+    v->add_option("--closure", a->o.closure, "drag closure");
+    v->add_option("--threads", a->o.threads, "threads of the particle engine");
+    v->add_option("--out", a->out, "folder for fluidisation.csv and its figure");
+    v->add_flag("--json", a->json, "print one JSON object on stdout");
+    v->callback([a] {
+      require_positive(a->o.width, "--width");
+      require_positive(a->o.height, "--height");
+      require_positive(a->o.level_time, "--level-time");
+      if (a->o.particles < 1) throw InputError("--particles = " + std::to_string(a->o.particles) + ": at least 1");
+      if (a->o.levels < 4) throw InputError("--levels = " + std::to_string(a->o.levels) + ": at least 4");
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto r = validation::validate_fluidisation(a->o);
+      write_table(a->out, "fluidisation", {"superficial_velocity_m_s", "pressure_drop_pa", "pressure_drop_over_bed_weight"},
+                  {r.superficial_velocity, r.pressure_drop, r.pressure_drop_over_weight});
+      nlohmann::json j{{"u_mf_m_s", r.u_mf}, {"u_mf_ergun_m_s", r.u_mf_ergun}, {"plateau_over_bed_weight", r.plateau_over_bed_weight},
+                       {"superficial_velocity_m_s", r.superficial_velocity}, {"pressure_drop_pa", r.pressure_drop},
+                       {"bed_weight_per_area_pa", r.bed_weight_per_area}, {"porosity", r.porosity},
+                       {"u_mf_thesis_m_s", 0.16}, {"closure", a->o.closure}, {"particle_steps", r.particle_steps},
+                       {"wall_time_s", seconds_since(t0)}};
+      std::ostringstream text;
+      text << "fluidisation: u_mf " << r.u_mf << " m/s (Ergun at eps = " << r.porosity << ": " << r.u_mf_ergun
+           << "; the thesis: about 0.16), plateau " << r.plateau_over_bed_weight << " of the bed's weight\n";
+      report(a->json, j, text.str());
+    });
+  }
+  {
     struct Args { validation::SettlingOptions o; std::vector<std::string> closures{"stokes", "schiller-naumann"}; std::string out; bool json = false; };
     auto a = std::make_shared<Args>();
     auto* v = validate.add_subcommand("settling", "one bead released in still air: terminal velocity against its drag law");

@@ -28,6 +28,26 @@ TEST_CASE("gas: a fixed bed's pressure drop follows Ergun's equation", "[gas][va
   CHECK(r.pressure_drop_per_length[1] / r.pressure_drop_per_length[0] > 1.1 * 8.0);
 }
 
+TEST_CASE("gas: a fluidised bed's pressure drop levels off at its weight", "[gas][validation]") {
+  nvs::validation::FluidisationOptions o;
+  o.particles = 600;
+  o.width = 4e-3;
+  o.height = 12e-3;
+  o.levels = 8;
+  o.level_time = 0.03;
+  const auto r = nvs::validation::validate_fluidisation(o);
+  // A fluidised bed's weight is carried by the gas (less what the walls hold by friction); a fixed
+  // bed's drop grows with the inflow.
+  CHECK(r.plateau_over_bed_weight > 0.85);
+  CHECK(r.plateau_over_bed_weight < 1.05);
+  CHECK(r.pressure_drop[1] > 1.8 * r.pressure_drop[0]);
+  CHECK(r.pressure_drop[0] < 0.3 * r.bed_weight_per_area);
+  // The break lies near Ergun's u_mf at the settled bed's porosity (a narrow column's walls
+  // loosen the bed beside them, so the bed lets the gas through more easily than Ergun's).
+  CHECK(r.u_mf > 0.8 * r.u_mf_ergun);
+  CHECK(r.u_mf < 2.0 * r.u_mf_ergun);
+}
+
 TEST_CASE("gas: a bead settling in still air reaches its drag law's terminal velocity", "[gas][validation]") {
   nvs::validation::SettlingOptions o;
   const auto cases = nvs::validation::validate_settling(o, {"stokes", "schiller-naumann"});

@@ -161,6 +161,124 @@ std::vector<SettlingCase> validate_settling(const SettlingOptions& o, const std:
   return cases;
 }
 
+FluidisationResult validate_fluidisation(const FluidisationOptions& o) {
+  FluidisationResult r;
+  const double h = 1e-3;  // gas cells of two bead diameters
+  const int n_side = std::max(1, static_cast<int>(std::lround(o.width / h)));
+  const int nz = std::max(2, static_cast<int>(std::lround(o.height / h)));
+  const Vec3 box{n_side * h, n_side * h, nz * h};
+  dem::Scene s = gas_box_scene(box, {n_side, n_side, nz}, 4e-6, 25);
+  s.material.k_n = 20.0;  // N/m: the settled bed's overlaps stay under 0.5 % of a diameter
+  s.material.density = o.density;
+  dem::FillSpec fill;
+  fill.count = static_cast<std::size_t>(o.particles);
+  fill.diameter = o.diameter;
+  fill.lower = {};
+  fill.upper = {box.x, box.y, box.z};
+  fill.spacing = {1.02 * o.diameter, 1.02 * o.diameter, 1.02 * o.diameter};
+  fill.jitter = 0.5;
+  fill.velocity_sd = 0.01;
+  s.fill = fill;
+  s.gas->closure = o.closure;
+  s.gas->sides[4] = {"inflow", {}, std::nullopt};
+  s.gas->sides[5] = {"pressure", {}, std::nullopt};
+  s.t_end = 1.0;
+  auto sim = dem::build_simulation(s, o.threads);
+  auto* coupled = dynamic_cast<dem::coupling::GasCoupling*>(sim->force_field());
+  gas::GasSolver& g = coupled->gas();
+  const double dt = *s.time_step;
+  const long long per_gas_step = coupled->steps_per_update();
+  auto advance = [&](double t) {
+    const long long steps = std::max(1LL, std::llround(t / dt / static_cast<double>(per_gas_step))) * per_gas_step;
+    sim->advance(steps);
+    r.particle_steps += steps * static_cast<long long>(sim->particles().size());
+  };
+  advance(o.settle_time);
+  // The settled bed: its porosity over the cells wholly inside it, and its buoyant weight.
+  const auto& p = sim->particles();
+  const gas::GasProperties air_props = g.gas();
+  const double rho_g = air_props.density(air_props.pressure);
+  double solid = 0.0, top = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    solid += sphere_volume(2.0 * p.radius[i]);
+    top = std::max(top, p.z[i] - p.radius[i]);
+  }
+  const double area = box.x * box.y;
+  r.bed_weight_per_area = (o.density - rho_g) * solid * gravity_acceleration / area;
+  const int inside = static_cast<int>(top / h);
+  double eps_sum = 0.0;
+  int eps_cells = 0;
+  for (int k = 1; k < inside; ++k)
+    for (int j = 0; j < n_side; ++j)
+      for (int i = 0; i < n_side; ++i, ++eps_cells) eps_sum += g.fields().porosity(i, j, k);
+  if (eps_cells == 0) throw SolverError("fluidisation: the settled bed is less than two gas cells high");
+  r.porosity = eps_sum / eps_cells;
+  // Ergun's u_mf: the bed's buoyant weight per volume of bed equals Ergun's pressure drop per length.
+  const double weight_per_length = (1.0 - r.porosity) * (o.density - rho_g) * gravity_acceleration;
+  double lo = 0.0, hi = 10.0;
+  for (int k = 0; k < 200; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (ergun(air_props.viscosity, rho_g, r.porosity, o.diameter, mid) < weight_per_length ? lo : hi) = mid;
+  }
+  r.u_mf_ergun = 0.5 * (lo + hi);
+  const double u_max = o.u_max_over_ergun * r.u_mf_ergun;
+  for (int level = 1; level <= o.levels; ++level) {
+    const double u = u_max * level / o.levels;
+    g.set_inflow_velocity(2, 0, {0.0, 0.0, u});
+    advance(0.5 * o.level_time);
+    // The drop from the floor (extrapolated from the two lowest rows) to the top row, less the
+    // gas column's own weight, averaged over the second half of the level.
+    double sum = 0.0;
+    int samples = 0;
+    const long long gas_steps = std::max(1LL, std::llround(0.5 * o.level_time / dt / static_cast<double>(per_gas_step)));
+    for (long long n = 0; n < gas_steps; ++n) {
+      sim->advance(per_gas_step);
+      r.particle_steps += per_gas_step * static_cast<long long>(sim->particles().size());
+      const auto& f = g.fields();
+      double bottom = 0.0, second = 0.0, upper = 0.0;
+      for (int j = 0; j < n_side; ++j)
+        for (int i = 0; i < n_side; ++i) {
+          bottom += f.pressure(i, j, 0);
+          second += f.pressure(i, j, 1);
+          upper += f.pressure(i, j, nz - 1);
+        }
+      const double cells = n_side * n_side;
+      const double floor = (1.5 * bottom - 0.5 * second) / cells;
+      sum += floor - upper / cells - rho_g * gravity_acceleration * (nz - 0.5) * h;
+      ++samples;
+    }
+    r.superficial_velocity.push_back(u);
+    r.pressure_drop.push_back(sum / samples);
+    r.pressure_drop_over_weight.push_back(r.pressure_drop.back() / r.bed_weight_per_area);
+  }
+  // The plateau: the mean over the levels above 1.5 Ergun u_mf; the fixed bed: a U + b U^2 fitted
+  // by least squares to the levels below 0.7 of the plateau; u_mf where the two meet.
+  double plateau = 0.0;
+  int plateau_points = 0;
+  for (std::size_t k = 0; k < r.superficial_velocity.size(); ++k) {
+    if (r.superficial_velocity[k] > 1.5 * r.u_mf_ergun) {
+      plateau += r.pressure_drop[k];
+      ++plateau_points;
+    }
+  }
+  if (plateau_points == 0) throw InputError("fluidisation: no level above 1.5 u_mf (raise u_max_over_ergun)");
+  plateau /= plateau_points;
+  r.plateau_over_bed_weight = plateau / r.bed_weight_per_area;
+  double s11 = 0.0, s12 = 0.0, s22 = 0.0, s1y = 0.0, s2y = 0.0;
+  int fixed = 0;
+  for (std::size_t k = 0; k < r.superficial_velocity.size(); ++k) {
+    const double u = r.superficial_velocity[k], y = r.pressure_drop[k];
+    if (y >= 0.7 * plateau) continue;
+    s11 += u * u; s12 += u * u * u; s22 += u * u * u * u; s1y += u * y; s2y += u * u * y;
+    ++fixed;
+  }
+  if (fixed < 2) throw InputError("fluidisation: fewer than two levels in the fixed bed (take more levels)");
+  const double det = s11 * s22 - s12 * s12;
+  const double a = (s1y * s22 - s2y * s12) / det, b = (s11 * s2y - s12 * s1y) / det;
+  r.u_mf = std::abs(b) < 1e-12 * std::abs(a) ? plateau / a : (-a + std::sqrt(a * a + 4.0 * b * plateau)) / (2.0 * b);
+  return r;
+}
+
 ConservationResult validate_gas_conservation(const ConservationOptions& o) {
   ConservationResult result;
   const double cell = 1e-3, d = 0.3e-3;

@@ -1,6 +1,8 @@
 // Validation of the gas phase and its coupling to the particles (thesis sections 2.4-2.6; docs/gas.md)
 // on textbook flows, each against an answer nobody here computed with the engine:
 //   packed_bed    gas pushed through a fixed simple-cubic bed: pressure drop against Ergun's equation
+//   fluidisation  a bed of glass beads under a stepped inflow: the pressure drop's plateau against
+//                 the bed's weight, the break (u_mf) beside Ergun's
 //   settling      one bead released in still air: terminal velocity against its drag law's
 //   conservation  gas mass in a closed box with beads moving through it; momentum of gas and beads
 //                 together in a periodic box without gravity
@@ -32,6 +34,30 @@ struct PackedBedResult {
   long long gas_steps = 0;
 };
 PackedBedResult validate_packed_bed(const PackedBedOptions& o);
+
+struct FluidisationOptions {
+  double width = 5e-3;          // m, square cross-section
+  double height = 16e-3;        // m, the column
+  int particles = 1380;         // 0.5 mm glass beads (chapter 3): a bed about 6 mm high
+  double diameter = 0.5e-3, density = 2500.0;
+  int levels = 10;              // inflow steps from u_max / levels to u_max
+  double u_max_over_ergun = 2.0;  // u_max in units of Ergun's u_mf at the settled bed's porosity
+  double settle_time = 0.06;    // s, before the first step
+  double level_time = 0.05;     // s per level; the second half is averaged
+  std::string closure = "ergun-wen-yu";
+  unsigned threads = 1;
+};
+struct FluidisationResult {
+  std::vector<double> superficial_velocity, pressure_drop, pressure_drop_over_weight;
+  double bed_weight_per_area = 0.0;  // Pa, buoyant
+  double porosity = 0.0;             // of the settled bed
+  double u_mf = 0.0, u_mf_ergun = 0.0;  // m/s: where the fixed-bed curve meets the plateau; Ergun's
+  double plateau_over_bed_weight = 0.0;
+  long long particle_steps = 0;
+};
+// A bed of glass beads on the floor of a box, air blown in through the floor (an open top), the
+// inflow raised in steps: the pressure drop across the bed against the superficial velocity.
+FluidisationResult validate_fluidisation(const FluidisationOptions& o);
 
 struct SettlingCase {
   std::string closure;

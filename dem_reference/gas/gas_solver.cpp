@@ -58,6 +58,14 @@ void GasSolver::refresh_ghosts() {
   }
 }
 
+void GasSolver::set_inflow_velocity(int axis, int high, const Vec3& velocity) {
+  Side& s = boundaries_[2 * axis + high];
+  if (s.kind != SideKind::inflow) throw InputError("gas side " + side_name(axis, high) + " is not an inflow side");
+  s.velocity = velocity;
+  pressure_->set_boundaries(boundaries_);
+  refresh_ghosts();
+}
+
 void GasSolver::set_uniform_velocity(const Vec3& u) {
   for (int c = 0; c < 3; ++c) fields_.velocity[c].fill(component(u, c));
   refresh_ghosts();

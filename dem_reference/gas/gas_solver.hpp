@@ -86,6 +86,9 @@ class GasSolver {
   Vec3 momentum() const;
   // The velocity component `c` averaged to cell (i, j, k)'s centre.
   double cell_velocity(int c, int i, int j, int k) const;
+  // Changes the velocity an inflow side prescribes (a fluidised bed's stepped inflow); InputError
+  // naming the side if it is not an inflow side.
+  void set_inflow_velocity(int axis, int high, const Vec3& velocity);
   // Sets every face's velocity to u (and the boundary faces to what their sides prescribe).
   void set_uniform_velocity(const Vec3& u);
   // The ghosts of every field, from the current interior values (after fields are written).

@@ -28,6 +28,8 @@ class PressureCorrection {
                      const PressureSolveSettings& settings);
   // Solves for the new pressure, density and velocities in `f` (their old values are the initial
   // guess). `momentum` is A^n + dt alpha on each face; `old_mass` is [eps rho]^n of each cell.
+  // The sides' values changed (their kinds stay).
+  void set_boundaries(const Boundaries& b) { boundaries_ = b; }
   void solve(GasFields& f, const std::array<Field, 3>& momentum, const Field& old_mass, double dt, double time,
              GasStepReport& report);
 
