@@ -52,6 +52,14 @@ std::unique_ptr<coupling::GasCoupling> build_gas_coupling(const Scene& s, double
   if (norm(box.motion.amplitude) > 0.0 && !box.box_frame) {
     throw InputError(where(s) + ": [gas] in a box that moves in the lab frame: set [box] frame = \"box\" (the gas is solved in the box's frame)");
   }
+  if (s.plate) {
+    throw InputError(where(s) + ": [gas] with a [plate]: a plate moving in the gas needs immersed boundaries, not yet in the engine");
+  }
+  for (const PlaneSpec& plane : s.planes) {
+    if (norm(plane.motion.amplitude) > 0.0 && !box.box_frame) {
+      throw InputError(where(s) + ": [gas] with a moving [[plane]]: a wall moving in the gas needs immersed boundaries, not yet in the engine");
+    }
+  }
   gas::GridShape grid;
   grid.cells = g.cells;
   grid.lower = box.lower;

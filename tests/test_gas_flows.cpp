@@ -99,6 +99,25 @@ TEST_CASE("gas: channel flow develops Poiseuille's profile, to second order in t
   CHECK(fine.profile_rel_error < coarse.profile_rel_error / 3.0);
 }
 
+TEST_CASE("gas: the Beetstra closure as printed (eq. 2.10) is eps times Beetstra et al.'s F in the solid fraction", "[gas]") {
+  // Beetstra, van der Hoef & Kuipers (AIChE J. 53, 489, 2007), monodisperse: the drag normalised by
+  // the Stokes drag on the superficial slip velocity, in the solid fraction phi and the superficial
+  // Reynolds number; written here from the paper's form, independently of eq. 2.10's.
+  auto paper = [](double phi, double re) {
+    const double low = 10.0 * phi / ((1.0 - phi) * (1.0 - phi)) + (1.0 - phi) * (1.0 - phi) * (1.0 + 1.5 * std::sqrt(phi));
+    const double high = 0.413 * re / (24.0 * (1.0 - phi) * (1.0 - phi)) *
+                        (1.0 / (1.0 - phi) + 3.0 * phi * (1.0 - phi) + 8.4 * std::pow(re, -0.343)) /
+                        (1.0 + std::pow(10.0, 3.0 * phi) * std::pow(re, -(1.0 + 4.0 * phi) / 2.0));
+    return low + high;
+  };
+  using nvs::dem::coupling::DragClosure;
+  for (const double phi : {0.05, 0.2, 0.4, 0.6})
+    for (const double re : {0.01, 1.0, 30.0, 500.0}) {
+      INFO("phi " << phi << ", Re " << re);
+      CHECK(nvs::dem::coupling::drag_factor(DragClosure::beetstra, re, 1.0 - phi) == Approx((1.0 - phi) * paper(phi, re)).epsilon(1e-12));
+    }
+}
+
 TEST_CASE("gas: an explicit step beyond its stability limit is a solver error that says so", "[gas]") {
   gas::GridShape grid;
   grid.cells = {2, 2, 4};
@@ -174,6 +193,9 @@ TEST_CASE("gas in the engine: bad gas steps exit 2, a failed pressure solve exit
   const auto one_way = box.nvs("dem run " + quoted(box.write("oneway.toml", air_box("coupling = \"one-way\""))) + " --out " + quoted(box.dir / "o"));
   CHECK(one_way.status == 2);
   CHECK_THAT(one_way.err, Catch::Matchers::Contains("one-way"));
+  const auto plate = box.nvs("dem run " + quoted(box.write("plate.toml", air_box("") + "[plate]\nLx = 4e-3\nLy = 4e-3\n")) + " --out " + quoted(box.dir / "p"));
+  CHECK(plate.status == 2);
+  CHECK_THAT(plate.err, Catch::Matchers::Contains("[plate]") && Catch::Matchers::Contains("immersed boundaries"));
   // A run to its first checkpoint, then a restart that cannot meet its Newton tolerance.
   REQUIRE(box.nvs("dem run " + quoted(box.write("good.toml", air_box(""))) + " --out " + quoted(box.dir / "run") + " --t-end 0.002").status == 0);
   const std::string kept = read_text(box.dir / "run" / "checkpoint.bin");
