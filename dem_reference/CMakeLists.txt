@@ -19,7 +19,7 @@ endif()
 # warns about its own header at every instantiation; the value is never read.
 # GCC's basic-block (SLP) vectoriser packs the force loop's and the drift's Vec3 arithmetic into
 # vectors two and three wide, and the shuffles to pack and unpack them cost more than they save:
-# without it the Faraday box ran 1.06 times faster in flight and 1.03 pressed (docs/dem.md). The
+# without it the Faraday box ran 1.06 times faster in flight and 1.03 pressed. The
 # contact law's lanes are explicit SIMD and do not depend on it.
 set(NVS_SIMULATION_OPTIONS -Wno-maybe-uninitialized)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

@@ -11,7 +11,7 @@
 // any order; the velocity sum is summed per lane first, which changes its last bits, but it only
 // sets the reference velocity of bounds that spare work (forces_on_particles), never a force.
 // Its first version made the whole step on the Faraday box 1.10 times faster in flight and 1.065
-// times pressed against the scalar loop, before two refinements (docs/dem.md, eighth round).
+// times pressed against the scalar loop, before two refinements (the commits that made them say how).
 //
 // Compiled only where the machine has AVX-512 and FMA (NVS_DEM_AVX512_ROWS); elsewhere finish_block
 // runs its scalar loop alone.

@@ -236,7 +236,7 @@ double Simulation::next_skin() const {
   // steps between builds (the particles keep spreading at the pace they did). The least cost is at
   // s^2 = (c_build / c_pair) s_last / (rho n_last). rho is read from the last list's outer half
   // shell (the pairs a wider skin would add), c_build / c_pair was measured on the Faraday box
-  // (docs/dem.md); the step from one list to the next is at most a factor of 2 each way.
+  // (its commit says how); the step from one list to the next is at most a factor of 2 each way.
   constexpr double rebuild_cost_in_pair_tests = 40.0;
   constexpr double thinnest_skin_fraction = 0.1;
   const double last = state_.skin;
@@ -494,8 +494,7 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
   // and more, a pair they leave out would fail that test too, so they never change a force (nor
   // does the reference velocity, which a restart starts afresh). In the flying Faraday bed most
   // particles lie a fraction of a micrometre from a side wall or a neighbour, moving along it:
-  // the L1 norm let them all into the contact law, v_n does not (flight 1.15 to 1.27 times faster,
-  // docs/dem.md).
+  // the L1 norm let them all into the contact law, v_n does not (flight 1.15 to 1.27 times faster).
   constexpr double reach_margin = 1.0 + 1e-12;  // for the rounding of the window's own v_n
   constexpr double bound_margin = 1.0 + 1e-9;   // for the rounding of the bounds against |v_i - v_j|_1
   constexpr double rounding_share = 1e-10;      // of a speed or squared length: far above its rounding
@@ -503,7 +502,7 @@ void Simulation::forces_on_particles(std::size_t first, std::size_t last, double
   // A particle's record is first read in a step as a listed partner, up to a few hundred places
   // before its own turn (the span of the neighbouring cells in the cell order), further ahead
   // than the hardware streams the records; its position line is fetched that far ahead (flight
-  // 1.012, pressed bed 1.008 on one core; 32 and 96 places had given 1.008 and 1.005, docs/dem.md).
+  // 1.012, pressed bed 1.008 on one core; 32 and 96 places had given 1.008 and 1.005).
   constexpr std::size_t record_prefetch_distance = 256;
   const double pair_reach = spring_dt * bound_margin * std::min(speed_bound_, relative_speed_bound_);
   const double* const relative_speed = relative_speed_.data();

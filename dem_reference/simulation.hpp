@@ -251,7 +251,7 @@ class Simulation {
   // (seconds per unit of modelled work, each thread's time in the force pass over the work it did
   // there, its own and what it took over). The pace is what the model misses, and on a virtual
   // machine also how fast each core is lent: one of this machine's two cores ran the same
-  // one-thread job at 0.63 s and the other at 0.89 s, alone or together (docs/dem.md). It is
+  // one-thread job at 0.63 s and the other at 0.89 s, alone or together. It is
   // measured over pace_window_s of the busiest run's time, across list builds (the work is counted
   // at each step, so a build's reordering does not spoil it), and the runs are cut again at every
   // build and after rebalance_steps steps without one.

@@ -48,7 +48,7 @@ struct CundallStrackTangential {
     const T x = choose(length2_before > zero, s_n * s_n / length2_before, zero);
     stretch -= s_n * normal;
     // The square roots and divisions of the rare cases (a turn beyond the series, a sliding contact)
-    // only where a contact of the lane needs them (pressed bed 1.01 times faster, docs/dem.md).
+    // only where a contact of the lane needs them (pressed bed 1.01 times faster).
     T factor = one + x * (0.5 + 0.375 * x);
     const auto beyond_series = !(x < series_limit);
     if (any_of(beyond_series)) factor = choose(beyond_series, choose(x < one, one / sqrt(one - x), one), factor);
