@@ -60,7 +60,8 @@ void run_verb(const RunArgs& a, CLI::App* verb) {
     j["gas"] = {{"steps", r.gas->steps}, {"seconds", gas_seconds}, {"mapping_seconds", r.gas->mapping_seconds},
                 {"explicit_seconds", r.gas->explicit_seconds}, {"pressure_seconds", r.gas->pressure_seconds},
                 {"newton_iterations", r.gas->newton_iterations}, {"cg_iterations", r.gas->cg_iterations},
-                {"largest_relative_deficit", r.gas->largest_deficit},
+                {"largest_relative_deficit", r.gas->largest_deficit}, {"clipped_cells", r.gas->clipped_cells},
+                {"particles_outside", r.gas->particles_outside},
                 {"share_of_stepping", r.stepping_time_s > 0.0 ? gas_seconds / r.stepping_time_s : 0.0}};
   }
   write_json_atomically(std::filesystem::path(a.out) / "summary.json", j);
@@ -81,6 +82,13 @@ void run_verb(const RunArgs& a, CLI::App* verb) {
   if (r.overlap_limit_exceeded) {
     text << "warning: the largest overlap " << 100.0 * r.max_overlap_fraction << " % exceeds the scene's limit "
          << 100.0 * scene.overlap_limit << " %: raise k_n (material.k_n or material.impact_speed)\n";
+  }
+  if (r.gas) {
+    text << "gas: " << r.gas->steps << " steps, " << j["gas"]["seconds"].get<double>() << " s of the stepping\n";
+    if (r.gas->clipped_cells > 0) {
+      text << "warning: the porosity of " << r.gas->clipped_cells
+           << " cells and faces (summed over the gas steps) was held at its least value: the gas cells are too small for the particles\n";
+    }
   }
   report(a.json, j, text.str());
 }

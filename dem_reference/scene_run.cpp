@@ -134,7 +134,8 @@ SceneRunReport run_scene(const Scene& scene, const SceneRunOptions& options) {
   if (gas) {
     const coupling::CouplingTally& t = gas->tally();
     report.gas = SceneRunReport::GasCost{t.gas_steps, t.mapping_seconds, t.explicit_seconds, t.pressure_seconds,
-                                         t.newton_iterations, t.cg_iterations, t.largest_deficit};
+                                         t.newton_iterations, t.cg_iterations, t.largest_deficit,
+                                         t.clipped_cells, t.particles_outside};
   }
   report.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;

@@ -50,6 +50,8 @@ struct SceneRunReport {
     double mapping_seconds = 0.0, explicit_seconds = 0.0, pressure_seconds = 0.0;
     long long newton_iterations = 0, cg_iterations = 0;
     double largest_deficit = 0.0;
+    long long clipped_cells = 0;      // cells and faces held at the least porosity, summed over the steps
+    long long particles_outside = 0;  // outside the gas's box at the last gas step
   };
   std::optional<GasCost> gas;
 };
