@@ -85,6 +85,11 @@ void set_boundary_face(Field& u, int axis, int high, double value) {
 
 double component(const Vec3& v, int c) { return c == 0 ? v.x : c == 1 ? v.y : v.z; }
 
+// On an axis of fewer than ghost_layers + 1 points the outer ghosts mirror points beyond the other
+// side, which are that side's ghosts: a second pass over both sides, once the first layers hold
+// their values, makes them consistent (a one-cell-thick grid is uniform across its thickness).
+int passes(const Field& f, int axis) { return f.points()[axis] < ghost_layers + 1 ? 2 : 1; }
+
 }  // namespace
 
 std::string side_name(int axis, int high) {
@@ -103,20 +108,24 @@ void check_boundaries(const Boundaries& b) {
 
 void fill_scalar_ghosts(Field& f, const Boundaries& b) {
   for (int a = 0; a < 3; ++a) {
-    for (int s = 0; s < 2; ++s) {
-      const bool periodic = side(b, a, s).kind == SideKind::periodic;
-      extend(f, a, s, {periodic ? Extension::periodic : Extension::mirror_cells}, f.points()[a]);
+    for (int pass = 0, count = passes(f, a); pass < count; ++pass) {
+      for (int s = 0; s < 2; ++s) {
+        const bool periodic = side(b, a, s).kind == SideKind::periodic;
+        extend(f, a, s, {periodic ? Extension::periodic : Extension::mirror_cells}, f.points()[a]);
+      }
     }
   }
 }
 
 void fill_pressure_ghosts(Field& p, const Boundaries& b, double reference) {
   for (int a = 0; a < 3; ++a) {
-    for (int s = 0; s < 2; ++s) {
-      const Side& sd = side(b, a, s);
-      Rule rule{sd.kind == SideKind::periodic ? Extension::periodic : Extension::mirror_cells};
-      if (sd.kind == SideKind::pressure) rule = {Extension::mirror_cells, 0.0, sd.pressure - reference};
-      extend(p, a, s, rule, p.points()[a]);
+    for (int pass = 0, count = passes(p, a); pass < count; ++pass) {
+      for (int s = 0; s < 2; ++s) {
+        const Side& sd = side(b, a, s);
+        Rule rule{sd.kind == SideKind::periodic ? Extension::periodic : Extension::mirror_cells};
+        if (sd.kind == SideKind::pressure) rule = {Extension::mirror_cells, 0.0, sd.pressure - reference};
+        extend(p, a, s, rule, p.points()[a]);
+      }
     }
   }
 }
@@ -124,52 +133,56 @@ void fill_pressure_ghosts(Field& p, const Boundaries& b, double reference) {
 void fill_velocity_ghosts(Field& u, int c, const Boundaries& b) {
   const int cells_along_c = u.points()[c] - 1;
   for (int a = 0; a < 3; ++a) {
-    for (int s = 0; s < 2; ++s) {
-      const Side& sd = side(b, a, s);
-      Rule rule;
-      if (sd.kind == SideKind::periodic) {
-        rule.extension = Extension::periodic;
-      } else if (a == c) {
-        // The normal velocity on its own boundary face.
-        switch (sd.kind) {
-          case SideKind::no_slip:
-          case SideKind::free_slip:
-            set_boundary_face(u, a, s, 0.0);
-            rule = {Extension::mirror_points, -1.0, 0.0};
-            break;
-          case SideKind::inflow:
-            set_boundary_face(u, a, s, component(sd.velocity, c));
-            rule.extension = Extension::constant;
-            break;
-          default:
-            rule.extension = Extension::constant;
-            break;
+    for (int pass = 0, count = passes(u, a); pass < count; ++pass) {
+      for (int s = 0; s < 2; ++s) {
+        const Side& sd = side(b, a, s);
+        Rule rule;
+        if (sd.kind == SideKind::periodic) {
+          rule.extension = Extension::periodic;
+        } else if (a == c) {
+          // The normal velocity on its own boundary face.
+          switch (sd.kind) {
+            case SideKind::no_slip:
+            case SideKind::free_slip:
+              set_boundary_face(u, a, s, 0.0);
+              rule = {Extension::mirror_points, -1.0, 0.0};
+              break;
+            case SideKind::inflow:
+              set_boundary_face(u, a, s, component(sd.velocity, c));
+              rule.extension = Extension::constant;
+              break;
+            default:
+              rule.extension = Extension::constant;
+              break;
+          }
+        } else {
+          // Tangential: no-slip and inflow hold the side's tangential velocity on it.
+          switch (sd.kind) {
+            case SideKind::no_slip:
+              rule = {Extension::mirror_cells, -1.0, 0.0};
+              break;
+            case SideKind::inflow:
+              rule = {Extension::mirror_cells, -1.0, 2.0 * component(sd.velocity, c)};
+              break;
+            default:
+              rule = {Extension::mirror_cells, 1.0, 0.0};
+              break;
+          }
         }
-      } else {
-        // Tangential: no-slip and inflow hold the side's tangential velocity on it.
-        switch (sd.kind) {
-          case SideKind::no_slip:
-            rule = {Extension::mirror_cells, -1.0, 0.0};
-            break;
-          case SideKind::inflow:
-            rule = {Extension::mirror_cells, -1.0, 2.0 * component(sd.velocity, c)};
-            break;
-          default:
-            rule = {Extension::mirror_cells, 1.0, 0.0};
-            break;
-        }
+        extend(u, a, s, rule, a == c ? cells_along_c : u.points()[a]);
       }
-      extend(u, a, s, rule, a == c ? cells_along_c : u.points()[a]);
     }
   }
 }
 
 void fill_face_scalar_ghosts(Field& f, int axis, const Boundaries& b) {
   for (int a = 0; a < 3; ++a) {
-    for (int s = 0; s < 2; ++s) {
-      const bool periodic = side(b, a, s).kind == SideKind::periodic;
-      const Extension mirror = a == axis ? Extension::mirror_points : Extension::mirror_cells;
-      extend(f, a, s, {periodic ? Extension::periodic : mirror}, a == axis ? f.points()[a] - 1 : f.points()[a]);
+    for (int pass = 0, count = passes(f, a); pass < count; ++pass) {
+      for (int s = 0; s < 2; ++s) {
+        const bool periodic = side(b, a, s).kind == SideKind::periodic;
+        const Extension mirror = a == axis ? Extension::mirror_points : Extension::mirror_cells;
+        extend(f, a, s, {periodic ? Extension::periodic : mirror}, a == axis ? f.points()[a] - 1 : f.points()[a]);
+      }
     }
   }
 }
