@@ -61,8 +61,14 @@ void run_verb(const RunArgs& a, CLI::App* verb) {
                 {"explicit_seconds", r.gas->explicit_seconds}, {"pressure_seconds", r.gas->pressure_seconds},
                 {"newton_iterations", r.gas->newton_iterations}, {"cg_iterations", r.gas->cg_iterations},
                 {"largest_relative_deficit", r.gas->largest_deficit}, {"clipped_cells", r.gas->clipped_cells},
-                {"particles_outside", r.gas->particles_outside},
+                {"particles_outside", r.gas->particles_outside}, {"linear_solver", r.gas->linear_solver},
+                {"coupling", r.gas->coupling},
                 {"share_of_stepping", r.stepping_time_s > 0.0 ? gas_seconds / r.stepping_time_s : 0.0}};
+    if (r.gas->coupling == "one-way") {
+      j["gas"]["one_way_cycles"] = r.gas->one_way_cycles;
+      j["gas"]["one_way_change"] = r.gas->one_way_change;
+      j["gas"]["one_way_record_seconds"] = r.gas->one_way_record_seconds;
+    }
   }
   write_json_atomically(std::filesystem::path(a.out) / "summary.json", j);
   if (scene.plate) {

@@ -105,6 +105,8 @@ void add_gas_validate_commands(CLI::App& validate) {
     v->add_option("--diameter", a->o.diameter, "bead diameter (m)");
     v->add_option("--t", a->o.t_end, "simulated time (s)");
     v->add_option("--dt", a->o.time_step, "particle time step (s); the gas step is 5 of them");
+    v->add_option("--coupling", a->o.coupling, "two-way, or one-way (the still gas recorded without the bead and replayed)")
+        ->check(CLI::IsMember({"two-way", "one-way"}));
     v->add_option("--out", a->out, "folder for settling.csv");
     v->add_flag("--json", a->json, "print one JSON object on stdout");
     v->callback([a] {
@@ -126,7 +128,8 @@ void add_gas_validate_commands(CLI::App& validate) {
         text << "settling, " << c.closure << ": " << c.terminal_velocity << " m/s against " << c.expected << " (rel. error " << c.rel_error << ")\n";
       }
       write_table(a->out, "settling", {"case", "terminal_velocity_m_s", "expected_m_s", "rel_error"}, {index, measured, expected, error});
-      report(a->json, {{"cases", list}, {"diameter_m", a->o.diameter}, {"t_end_s", a->o.t_end}, {"wall_time_s", seconds_since(t0)}}, text.str());
+      report(a->json, {{"cases", list}, {"diameter_m", a->o.diameter}, {"t_end_s", a->o.t_end}, {"coupling", a->o.coupling},
+                       {"wall_time_s", seconds_since(t0)}}, text.str());
     });
   }
   {

@@ -91,12 +91,15 @@ struct GasSpec {
   double pressure = 101325.0;          // Pa, initial and reference
   std::string closure = "beetstra";    // stokes, schiller-naumann, ergun-wen-yu, beetstra
   std::string coupling = "two-way";    // two-way, one-way
-  double one_way_period = 0.0;         // s: one-way coupling replays one cycle of this length (default: the box's or plate's period)
+  double one_way_period = 0.0;         // s: one-way coupling replays one cycle of this length (default: the box's period)
+  double one_way_tolerance = 1e-3;     // the cycle-to-cycle change at which the particle-free gas repeats
+  int one_way_max_cycles = 50;         // cycles the recording may take
   std::optional<double> time_step;     // s; a whole multiple of the particle step (default: 50 particle steps)
   std::optional<long long> steps_per_gas_step;  // the same given as a count (at most one of the two)
   std::array<GasSideSpec, 6> sides;    // x-, x+, y-, y+, z-, z+ (table [gas.sides], keys x_low, x_high, ...)
   double newton_tolerance = 1e-13;     // relative mass deficit per cell and step
   double cg_tolerance = 1e-12;        // the tightest relative residual of a linear solve
+  std::string linear_solver = "automatic";  // automatic, cholesky, iccg (gas::LinearSolver)
 };
 
 struct OutputSpec {

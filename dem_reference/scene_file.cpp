@@ -18,6 +18,9 @@ namespace {
 
 enum class Range { any, positive, non_negative, unit_interval };
 
+// The most cycles a one-way gas's recording may be allowed.
+constexpr long long one_way_cycle_limit = 100000;
+
 // One TOML table of the scene: hands out its values by key with type and range checks, and at
 // the end rejects every key it was not asked for.
 class TableReader {
@@ -291,8 +294,18 @@ void read_gas(TableReader& r, const std::optional<BoxSpec>& box, GasSpec& g) {
   g.coupling = r.text("coupling", g.coupling, {"two-way", "one-way"});
   if (g.coupling == "one-way") {
     g.one_way_period = r.number("one_way_period", g.one_way_period, Range::positive);
-  } else if (const toml::node* node = r.find("one_way_period")) {
-    r.fail(node, "one_way_period", "only one-way coupling takes a period (this gas is " + g.coupling + ")");
+    g.one_way_tolerance = r.number("one_way_tolerance", g.one_way_tolerance, Range::positive);
+    const long long cycles = r.integer("one_way_max_cycles", g.one_way_max_cycles, 2);
+    if (cycles > one_way_cycle_limit) {
+      r.fail(r.find("one_way_max_cycles"), "one_way_max_cycles", std::to_string(cycles) + ": at most " + std::to_string(one_way_cycle_limit));
+    }
+    g.one_way_max_cycles = static_cast<int>(cycles);
+  } else {
+    for (const char* key : {"one_way_period", "one_way_tolerance", "one_way_max_cycles"}) {
+      if (const toml::node* node = r.find(key)) {
+        r.fail(node, key, "only one-way coupling takes this key (this gas is " + g.coupling + ")");
+      }
+    }
   }
   g.time_step = r.optional_number("time_step", Range::positive);
   g.steps_per_gas_step = r.optional_integer("steps_per_gas_step", 1);
@@ -301,6 +314,7 @@ void read_gas(TableReader& r, const std::optional<BoxSpec>& box, GasSpec& g) {
   }
   g.newton_tolerance = r.number("newton_tolerance", g.newton_tolerance, Range::positive);
   g.cg_tolerance = r.number("cg_tolerance", g.cg_tolerance, Range::positive);
+  g.linear_solver = r.text("linear_solver", g.linear_solver, {"automatic", "cholesky", "iccg"});
   if (const toml::table* t = r.table("sides")) {
     TableReader sides(*t, r.file(), "gas.sides.");
     std::array<const toml::node*, 6> nodes{};

@@ -5,6 +5,7 @@
 #include "common/number_format.hpp"
 
 #include <cmath>
+#include <numbers>
 
 namespace nvs::dem {
 
@@ -45,9 +46,6 @@ long long steps_per_gas_step(const Scene& s, double dt) {
 std::unique_ptr<coupling::GasCoupling> build_gas_coupling(const Scene& s, double dt) {
   const GasSpec& g = *s.gas;
   if (!s.box) throw InputError(where(s) + ": table [gas]: the gas needs a [box] to fill");
-  if (g.coupling == "one-way") {
-    throw InputError(where(s) + ": key 'gas.coupling': one-way coupling is not in the engine yet (use two-way)");
-  }
   const BoxSpec& box = *s.box;
   if (norm(box.motion.amplitude) > 0.0 && !box.box_frame) {
     throw InputError(where(s) + ": [gas] in a box that moves in the lab frame: set [box] frame = \"box\" (the gas is solved in the box's frame)");
@@ -75,11 +73,39 @@ std::unique_ptr<coupling::GasCoupling> build_gas_coupling(const Scene& s, double
   gas::PressureSolveSettings solve;
   solve.newton_tolerance = g.newton_tolerance;
   solve.cg_tolerance = g.cg_tolerance;
+  solve.linear_solver = g.linear_solver == "cholesky" ? gas::LinearSolver::cholesky
+                        : g.linear_solver == "iccg"   ? gas::LinearSolver::iccg
+                                                      : gas::LinearSolver::automatic;
   coupling::CouplingSettings settings;
   settings.closure = coupling::drag_closure_named(g.closure);
   settings.steps_per_gas_step = steps_per_gas_step(s, dt);
   settings.particle_time_step = dt;
-  return std::make_unique<coupling::GasCoupling>(gas::GasSolver(grid, sides, air, solve), settings);
+  if (g.coupling == "one-way") {
+    coupling::GasCycleSettings cycle;
+    const bool shaken = norm(box.motion.amplitude) > 0.0 && box.motion.omega > 0.0;
+    if (g.one_way_period > 0.0) {
+      cycle.period = g.one_way_period;
+    } else if (shaken) {
+      cycle.period = 2.0 * std::numbers::pi / box.motion.omega;
+    } else {
+      throw InputError(where(s) + ": key 'gas.coupling': one-way coupling replays a cycle, and the box does not move: give gas.one_way_period");
+    }
+    cycle.gas_time_step = dt * static_cast<double>(settings.steps_per_gas_step);
+    cycle.tolerance = g.one_way_tolerance;
+    cycle.max_cycles = g.one_way_max_cycles;
+    const Vec3 gravity = s.gravity;
+    const SinusoidalMotion motion = box.motion;
+    const bool box_frame = box.box_frame;
+    cycle.body_acceleration = [gravity, motion, box_frame](double t) {
+      return box_frame ? gravity - motion.acceleration(t) : gravity;
+    };
+    settings.one_way = std::move(cycle);
+  }
+  try {
+    return std::make_unique<coupling::GasCoupling>(gas::GasSolver(grid, sides, air, solve), settings);
+  } catch (const InputError& e) {
+    throw InputError(where(s) + ": table [gas]: " + e.what());
+  }
 }
 
 }  // namespace nvs::dem

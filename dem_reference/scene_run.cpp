@@ -135,7 +135,10 @@ SceneRunReport run_scene(const Scene& scene, const SceneRunOptions& options) {
     const coupling::CouplingTally& t = gas->tally();
     report.gas = SceneRunReport::GasCost{t.gas_steps, t.mapping_seconds, t.explicit_seconds, t.pressure_seconds,
                                          t.newton_iterations, t.cg_iterations, t.largest_deficit,
-                                         t.clipped_cells, t.particles_outside};
+                                         t.clipped_cells, t.particles_outside,
+                                         gas::linear_solver_name(gas->gas().linear_solver()),
+                                         gas->settings().one_way ? "one-way" : "two-way",
+                                         t.one_way_cycles, t.one_way_change, t.one_way_record_seconds};
   }
   report.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;

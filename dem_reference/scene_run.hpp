@@ -52,6 +52,11 @@ struct SceneRunReport {
     double largest_deficit = 0.0;
     long long clipped_cells = 0;      // cells and faces held at the least porosity, summed over the steps
     long long particles_outside = 0;  // outside the gas's box at the last gas step
+    std::string linear_solver;        // the pressure correction's: cholesky or iccg
+    std::string coupling;             // two-way or one-way
+    // One-way: cycles until the particle-free gas repeated, the last change, the recording's time.
+    int one_way_cycles = 0;
+    double one_way_change = 0.0, one_way_record_seconds = 0.0;
   };
   std::optional<GasCost> gas;
 };

@@ -118,6 +118,76 @@ TEST_CASE("gas: the Beetstra closure as printed (eq. 2.10) is eps times Beetstra
     }
 }
 
+TEST_CASE("gas: the pressure correction through a Cholesky factor and through ICCG give the same flow", "[gas]") {
+  // A channel 6 x 1 x 8 cells, periodic along x, driven by a body force along it, with a porous
+  // slab of drag in its lower half: 30 steps with each linear solver.
+  gas::GridShape grid;
+  grid.cells = {6, 1, 8};
+  grid.spacing = {1e-3, 1e-3, 1e-3};
+  gas::Boundaries sides;
+  sides[0].kind = sides[1].kind = gas::SideKind::periodic;
+  sides[2].kind = sides[3].kind = gas::SideKind::free_slip;
+  auto run = [&](gas::LinearSolver solver) {
+    gas::PressureSolveSettings settings;
+    settings.linear_solver = solver;
+    gas::GasSolver g(grid, sides, gas::GasProperties{}, settings);
+    CHECK(g.linear_solver() == solver);
+    for (int c = 0; c < 3; ++c) {
+      auto& eps = g.fields().face_porosity[c];
+      auto& beta = g.fields().drag_coefficient[c];
+      for (int k = 0; k < 4; ++k)
+        for (int i = 0; i < eps.points()[0]; ++i) {
+          eps(i, 0, k) = 0.6;
+          beta(i, 0, k) = 2e3;
+        }
+    }
+    for (int k = 0; k < 4; ++k)
+      for (int i = 0; i < 6; ++i) g.fields().porosity(i, 0, k) = g.fields().porosity_old(i, 0, k) = 0.6;
+    g.fields().face_porosity_old = g.fields().face_porosity;
+    for (int n = 1; n <= 30; ++n) g.step(1e-4, {2.0, 0.0, -9.81}, n * 1e-4);
+    return g.fields();
+  };
+  const gas::GasFields cholesky = run(gas::LinearSolver::cholesky), iccg = run(gas::LinearSolver::iccg);
+  double largest = 0.0, difference = 0.0;
+  for (std::size_t v = 0; v < cholesky.velocity[0].values().size(); ++v) {
+    largest = std::max(largest, std::abs(cholesky.velocity[0].values()[v]));
+    difference = std::max(difference, std::abs(cholesky.velocity[0].values()[v] - iccg.velocity[0].values()[v]));
+  }
+  CHECK(largest > 1e-3);
+  CHECK(difference < 1e-9 * largest);
+  // The pressure's variations; its mean in a closed box is held by the mass alone, to the Newton
+  // tolerance times p0 (1e-8 Pa).
+  auto mean = [](const gas::Field& p) {
+    double sum = 0.0;
+    for (int k = 0; k < 8; ++k)
+      for (int i = 0; i < 6; ++i) sum += p(i, 0, k);
+    return sum / 48.0;
+  };
+  const double mean_cholesky = mean(cholesky.pressure), mean_iccg = mean(iccg.pressure);
+  CHECK(std::abs(mean_cholesky - mean_iccg) < 1e-7);
+  double p_largest = 0.0, p_difference = 0.0;
+  for (int k = 0; k < 8; ++k)
+    for (int i = 0; i < 6; ++i) {
+      const double a = cholesky.pressure(i, 0, k) - mean_cholesky, b = iccg.pressure(i, 0, k) - mean_iccg;
+      p_largest = std::max(p_largest, std::abs(a));
+      p_difference = std::max(p_difference, std::abs(a - b));
+    }
+  CHECK(p_largest > 0.0);
+  CHECK(p_difference < 1e-9 * p_largest);
+  // What `automatic` stands for: Cholesky on a grid one cell thick or narrow, ICCG on a wide 3D one.
+  auto chosen = [](int nx, int ny, int nz) {
+    gas::GridShape s;
+    s.cells = {nx, ny, nz};
+    return gas::chosen_linear_solver(s, gas::LinearSolver::automatic);
+  };
+  CHECK(chosen(80, 1, 60) == gas::LinearSolver::cholesky);
+  CHECK(chosen(400, 400, 1) == gas::LinearSolver::cholesky);
+  CHECK(chosen(5, 5, 20) == gas::LinearSolver::cholesky);
+  CHECK(chosen(8, 100, 8) == gas::LinearSolver::cholesky);
+  CHECK(chosen(10, 10, 40) == gas::LinearSolver::iccg);
+  CHECK(chosen(60, 60, 110) == gas::LinearSolver::iccg);
+}
+
 TEST_CASE("gas: an explicit step beyond its stability limit is a solver error that says so", "[gas]") {
   gas::GridShape grid;
   grid.cells = {2, 2, 4};
@@ -190,9 +260,6 @@ TEST_CASE("gas in the engine: bad gas steps exit 2, a failed pressure solve exit
   const auto off = box.nvs("dem run " + quoted(box.write("off.toml", text)) + " --out " + quoted(box.dir / "off"));
   CHECK(off.status == 2);
   CHECK_THAT(off.err, Catch::Matchers::Contains("gas.time_step") && Catch::Matchers::Contains("whole multiple"));
-  const auto one_way = box.nvs("dem run " + quoted(box.write("oneway.toml", air_box("coupling = \"one-way\""))) + " --out " + quoted(box.dir / "o"));
-  CHECK(one_way.status == 2);
-  CHECK_THAT(one_way.err, Catch::Matchers::Contains("one-way"));
   const auto plate = box.nvs("dem run " + quoted(box.write("plate.toml", air_box("") + "[plate]\nLx = 4e-3\nLy = 4e-3\n")) + " --out " + quoted(box.dir / "p"));
   CHECK(plate.status == 2);
   CHECK_THAT(plate.err, Catch::Matchers::Contains("[plate]") && Catch::Matchers::Contains("immersed boundaries"));

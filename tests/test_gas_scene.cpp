@@ -204,7 +204,15 @@ TEST_CASE("gas scene: bad values in [gas] are input errors naming the key and th
   SECTION("one_way_period with two-way coupling") {
     const auto m = input_error(box_scene + "[gas]\ncells = [2, 2, 2]\none_way_period = 0.02\n");
     CHECK_THAT(m, Contains("key 'gas.one_way_period'"));
-    CHECK_THAT(m, Contains("only one-way coupling takes a period"));
+    CHECK_THAT(m, Contains("only one-way coupling takes this key"));
+  }
+  SECTION("an unknown linear solver") {
+    const auto m = input_error(box_scene + "[gas]\ncells = [2, 2, 2]\nlinear_solver = \"lu\"\n");
+    CHECK_THAT(m, Contains("key 'gas.linear_solver'") && Contains("'lu': must be one of automatic, cholesky, iccg"));
+  }
+  SECTION("one_way_max_cycles below 2") {
+    const auto m = input_error(box_scene + "[gas]\ncells = [2, 2, 2]\ncoupling = \"one-way\"\none_way_max_cycles = 1\n");
+    CHECK_THAT(m, Contains("key 'gas.one_way_max_cycles': 1: must be at least 2"));
   }
 }
 

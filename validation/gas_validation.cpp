@@ -147,6 +147,8 @@ std::vector<SettlingCase> validate_settling(const SettlingOptions& o, const std:
     s.material.k_n = 1e-3;  // N/m: the bead touches nothing; a soft spring keeps the step stable
     s.particles.push_back({{0.5 * box.x, 0.5 * box.y, 0.9 * box.z}, {}, {}, o.diameter});
     s.gas->closure = name;
+    s.gas->coupling = o.coupling;
+    if (o.coupling == "one-way") s.gas->one_way_period = 100 * 5 * o.time_step;
     auto sim = dem::build_simulation(s, 1);
     sim->advance(std::llround(o.t_end / o.time_step));
     const gas::GasProperties g = air();

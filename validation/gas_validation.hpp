@@ -69,6 +69,9 @@ struct SettlingOptions {
   double cell = 5e-3;           // m: cells of 100 diameters, so the bead's own wake barely moves the gas at it
   double t_end = 0.25;          // s: about 13 relaxation times of the Stokes bead
   double time_step = 2e-5;      // s, particle; gas step 5 times this
+  // two-way, or one-way: the still gas recorded without the bead over cycles of 100 gas steps and
+  // replayed (dem_reference/coupling/gas_cycle.hpp)
+  std::string coupling = "two-way";
 };
 std::vector<SettlingCase> validate_settling(const SettlingOptions& o, const std::vector<std::string>& closures);
 

@@ -35,6 +35,12 @@ GasCoupling::GasCoupling(gas::GasSolver gas, const CouplingSettings& settings)
     face_solid_[c] = gas::Field(gas::face_points(g, c), 0.0);
     pressure_gradient_[c] = gas::Field(gas::face_points(g, c), 0.0);
   }
+  if (settings_.one_way) {
+    cycle_.emplace(gas_, *settings_.one_way);
+    tally_.one_way_cycles = cycle_->cycles();
+    tally_.one_way_change = cycle_->change();
+    tally_.one_way_record_seconds = cycle_->seconds();
+  }
 }
 
 void GasCoupling::map_particles(const ParticleSnapshot& p) {
@@ -149,6 +155,14 @@ void GasCoupling::particle_forces(const ParticleSnapshot& p, std::vector<Vec3>& 
 
 void GasCoupling::update(const ParticleSnapshot& particles, double t, const Vec3& g, bool advance, std::vector<Vec3>& force) {
   const auto start = std::chrono::steady_clock::now();
+  if (cycle_) {
+    cycle_->load(t, gas_);
+    ++tally_.replayed_levels;
+    map_particles(particles);
+    particle_forces(particles, force);
+    tally_.mapping_seconds += seconds_since(start);
+    return;
+  }
   map_particles(particles);
   if (!advance && tally_.gas_steps == 0) {
     // The start of a run: the gas begins with the particles already in it.
@@ -194,12 +208,21 @@ void each_saved_field(Fields& f, const Visit& visit) {
 }  // namespace
 
 std::vector<double> GasCoupling::saved_state() const {
+  if (cycle_) return {static_cast<double>(tally_.replayed_levels)};
   std::vector<double> values{static_cast<double>(tally_.gas_steps)};
   each_saved_field(gas_.fields(), [&](const gas::Field& f) { values.insert(values.end(), f.values().begin(), f.values().end()); });
   return values;
 }
 
 void GasCoupling::restore_state(const std::vector<double>& values) {
+  if (cycle_) {
+    if (values.size() != 1) {
+      throw InputError("checkpoint: the gas state holds " + std::to_string(values.size()) +
+                       " values; a one-way coupled gas keeps 1 (a checkpoint of a two-way run does not restart a one-way one)");
+    }
+    tally_.replayed_levels = static_cast<long long>(values[0]);
+    return;
+  }
   std::size_t expected = 1;
   each_saved_field(gas_.fields(), [&](const gas::Field& f) { expected += f.values().size(); });
   if (values.size() != expected) {

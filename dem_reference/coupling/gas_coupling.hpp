@@ -12,14 +12,19 @@
 // = -sum_faces (1 - eps) V grad p, completes the gas's -eps grad p to the whole -grad p. So the
 // momentum of gas and particles together changes only by what the walls and gravity give.
 // The gas is solved in the frame the scene's box rests in (the particle engine's frame).
+// With one-way coupling (section 5.2) steps 1-2 and 4 stay, step 3 is the replay of a recorded
+// particle-free cycle (gas_cycle.hpp): the particles' drag closure still sees their own porosity,
+// the gas sees no particles.
 #pragma once
 
 #include "dem_reference/coupling/drag_closures.hpp"
+#include "dem_reference/coupling/gas_cycle.hpp"
 #include "dem_reference/coupling/lattice_weights.hpp"
 #include "dem_reference/gas/gas_solver.hpp"
 #include "dem_reference/particle_force_field.hpp"
 
 #include <array>
+#include <optional>
 #include <vector>
 
 namespace nvs::dem::coupling {
@@ -30,6 +35,8 @@ struct CouplingSettings {
   double particle_time_step = 0.0;  // s
   // Porosity is held at least this (a cell fuller than this is a grid too fine for the particles).
   double minimum_porosity = 0.05;
+  // One-way coupling (gas_cycle.hpp): the particle-free gas's cycle replayed, nothing given back.
+  std::optional<GasCycleSettings> one_way;
 };
 
 struct CouplingTally {
@@ -39,6 +46,11 @@ struct CouplingTally {
   long long clipped_cells = 0;           // cells or faces held at minimum_porosity, summed over steps
   long long particles_outside = 0;       // particles outside the gas's box at the last update
   double mapping_seconds = 0.0, explicit_seconds = 0.0, pressure_seconds = 0.0;
+  // One-way coupling: the cycles the particle-free gas took to repeat, its last change, the time
+  // the recording took (before the run), and the levels replayed.
+  int one_way_cycles = 0;
+  double one_way_change = 0.0, one_way_record_seconds = 0.0;
+  long long replayed_levels = 0;
 };
 
 class GasCoupling final : public ParticleForceField {
@@ -47,7 +59,8 @@ class GasCoupling final : public ParticleForceField {
 
   long long steps_per_update() const override { return settings_.steps_per_gas_step; }
   void update(const ParticleSnapshot& particles, double t, const Vec3& g, bool advance, std::vector<Vec3>& force) override;
-  // The gas's pressure, velocities and old porosities with their ghosts, and the gas step count.
+  // The gas's pressure, velocities and old porosities with their ghosts, and the gas step count
+  // (one-way: the levels replayed; the cycle is recorded again when the scene is built).
   std::vector<double> saved_state() const override;
   void restore_state(const std::vector<double>& values) override;
 
@@ -64,6 +77,7 @@ class GasCoupling final : public ParticleForceField {
   gas::GasSolver gas_;
   CouplingSettings settings_;
   CouplingTally tally_;
+  std::optional<GasCycle> cycle_;  // one-way coupling only
   // Per particle: its weights on the cell centres and on each axis's faces (false: outside the box),
   // and its drag coefficient beta_a, from the last mapping.
   std::vector<std::array<NodeWeights, 4>> weights_;

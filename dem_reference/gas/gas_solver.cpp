@@ -41,6 +41,8 @@ GasSolver::GasSolver(const GridShape& grid, const Boundaries& boundaries, const 
 }
 
 GasSolver::~GasSolver() = default;
+
+LinearSolver GasSolver::linear_solver() const { return pressure_->linear_solver(); }
 GasSolver::GasSolver(GasSolver&&) noexcept = default;
 GasSolver& GasSolver::operator=(GasSolver&&) noexcept = default;
 

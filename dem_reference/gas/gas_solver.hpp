@@ -25,7 +25,21 @@
 
 namespace nvs::dem::gas {
 
+// How each Newton correction's linear system is solved. A sparse Cholesky factor (fill-reducing
+// AMD ordering) costs one factorisation a step and a back-substitution a correction; conjugate
+// gradients with an incomplete-Cholesky preconditioner cost O(cells) per iteration and a number
+// of iterations that grows with the grid. On a grid one cell thick the factor stays small (fill
+// ~ N log N) and wins by 3-6 times; in 3D its fill grows as the cross-section cubed and ICCG wins
+// beyond about 8 x 8 cells across (docs/gas.md, "Linear solver").
+enum class LinearSolver { automatic, cholesky, iccg };
+
+// The solver `automatic` stands for on this grid: Cholesky where some axis is one cell thick or the
+// two smaller cell counts multiply to at most 64, ICCG otherwise; other choices stand for themselves.
+LinearSolver chosen_linear_solver(const GridShape& grid, LinearSolver asked);
+const char* linear_solver_name(LinearSolver solver);
+
 struct PressureSolveSettings {
+  LinearSolver linear_solver = LinearSolver::automatic;
   // Newton stops when every cell's mass deficit over a step, |D| dt / (eps rho), is below this.
   double newton_tolerance = 1e-13;
   int max_newton_iterations = 30;
@@ -79,6 +93,8 @@ class GasSolver {
   const GridShape& grid() const { return grid_; }
   const Boundaries& boundaries() const { return boundaries_; }
   const GasProperties& gas() const { return gas_; }
+  // The linear solver the pressure correction uses on this grid (never `automatic`).
+  LinearSolver linear_solver() const;
 
   // sum eps rho V over the cells, kg
   double mass() const;

@@ -1,5 +1,6 @@
-// Newton iterations on the gas pressure with ICCG corrections (pressure_correction.hpp; thesis
-// eq. 2.18-2.21). Cells are numbered i + nx (j + ny k) in the linear system.
+// Newton iterations on the gas pressure, each correction through a sparse Cholesky factor or ICCG
+// (pressure_correction.hpp; thesis eq. 2.18-2.21). Cells are numbered i + nx (j + ny k) in the
+// linear system.
 #include "dem_reference/gas/pressure_correction.hpp"
 
 #include "common/error.hpp"
@@ -11,9 +12,32 @@
 
 namespace nvs::dem::gas {
 
+namespace {
+// The largest cross-section (product of the two smaller cell counts) a 3D grid's Cholesky factor
+// still beats ICCG on: 8 x 8 x 100 cells 1.3 times faster, 10 x 10 x 40 2.4 times slower.
+constexpr long long largest_factored_cross_section = 64;
+}  // namespace
+
+LinearSolver chosen_linear_solver(const GridShape& grid, LinearSolver asked) {
+  if (asked != LinearSolver::automatic) return asked;
+  std::array<long long, 3> n{grid.cells[0], grid.cells[1], grid.cells[2]};
+  std::sort(n.begin(), n.end());
+  return n[0] == 1 || n[0] * n[1] <= largest_factored_cross_section ? LinearSolver::cholesky : LinearSolver::iccg;
+}
+
+const char* linear_solver_name(LinearSolver solver) {
+  switch (solver) {
+    case LinearSolver::automatic: return "automatic";
+    case LinearSolver::cholesky: return "cholesky";
+    case LinearSolver::iccg: return "iccg";
+  }
+  return "?";
+}
+
 PressureCorrection::PressureCorrection(const GridShape& grid, const Boundaries& boundaries, const GasProperties& gas,
                                        const PressureSolveSettings& settings)
-    : grid_(grid), boundaries_(boundaries), gas_(gas), settings_(settings) {
+    : grid_(grid), boundaries_(boundaries), gas_(gas), settings_(settings),
+      solver_(chosen_linear_solver(grid, settings.linear_solver)) {
   for (int c = 0; c < 3; ++c) {
     const int cells = grid.cells[c];
     const bool periodic = side(boundaries, c, 0).kind == SideKind::periodic;
@@ -134,9 +158,37 @@ void PressureCorrection::build_jacobian(const GasFields& f, double dt) {
     }
   }
   jacobian_.setFromTriplets(triplets_.begin(), triplets_.end());
+  if (solver_ == LinearSolver::cholesky) {
+    if (!pattern_analysed_) {
+      factor_.analyzePattern(jacobian_);
+      pattern_analysed_ = true;
+    }
+    factor_.factorize(jacobian_);
+    if (factor_.info() != Eigen::Success) {
+      throw SolverError("gas pressure solve: the Cholesky factorisation of the Jacobian failed (not positive definite)");
+    }
+    return;
+  }
   cg_.compute(jacobian_);
   if (cg_.info() != Eigen::Success) {
     throw SolverError("gas pressure solve: the incomplete-Cholesky factorisation of the Jacobian failed");
+  }
+}
+
+void PressureCorrection::solve_correction(double tolerance, double time, GasStepReport& report) {
+  if (solver_ == LinearSolver::cholesky) {
+    correction_ = factor_.solve(-deficit_);
+    if (factor_.info() != Eigen::Success) {
+      throw SolverError("gas pressure solve at t = " + format_double(time) + " s: the back-substitution through the Cholesky factor failed");
+    }
+    return;
+  }
+  cg_.setTolerance(tolerance);
+  correction_ = cg_.solve(-deficit_);
+  report.cg_iterations += cg_.iterations();
+  if (cg_.info() != Eigen::Success && cg_.error() > 1e3 * tolerance) {
+    throw SolverError("gas pressure solve at t = " + format_double(time) + " s: conjugate gradients stopped at relative residual " +
+                      format_double(cg_.error()) + " after " + std::to_string(cg_.iterations()) + " iterations");
   }
 }
 
@@ -158,19 +210,13 @@ void PressureCorrection::solve(GasFields& f, const std::array<Field, 3>& momentu
                         format_double(settings_.newton_tolerance) + ")");
     }
     if (iteration == 0) build_jacobian(f, dt);
-    // Each correction is solved only as far as this iteration needs: to bring the largest deficit
+    // An iterative correction is solved only as far as this iteration needs: to bring the largest deficit
     // from `largest` under the tolerance, the residual's 2-norm must fall by newton_tolerance /
     // largest, and by 1/sqrt(cells) more, as the largest entry can be that far above the 2-norm's
     // share. Never tighter than cg_tolerance.
     const double wanted = settings_.newton_tolerance / (largest * std::sqrt(static_cast<double>(deficit_.size())));
     const double tolerance = std::clamp(wanted, settings_.cg_tolerance, loosest_cg_tolerance);
-    cg_.setTolerance(tolerance);
-    correction_ = cg_.solve(-deficit_);
-    report.cg_iterations += cg_.iterations();
-    if (cg_.info() != Eigen::Success && cg_.error() > 1e3 * tolerance) {
-      throw SolverError("gas pressure solve at t = " + format_double(time) + " s: conjugate gradients stopped at relative residual " +
-                        format_double(cg_.error()) + " after " + std::to_string(cg_.iterations()) + " iterations");
-    }
+    solve_correction(tolerance, time, report);
     Eigen::Index q = 0;
     for (int k = 0; k < cells[2]; ++k)
       for (int j = 0; j < cells[1]; ++j)

@@ -8,14 +8,17 @@
 // keeps the pressure-gradient part of the flux, the density's own change and the density's change
 // of the flux through inflow sides (it drops the change of the face density in the drag's
 // denominator, where particles are: the flux is exact in p without them); it is symmetric and
-// positive definite, built and factorised at a step's first iteration only (as the thesis does),
-// and each correction is a conjugate-gradient solve with an incomplete-Cholesky preconditioner
-// (Eigen), taken only as far as the iteration needs.
+// positive definite, built and factorised at a step's first iteration only (as the thesis does).
+// Each correction is then a back-substitution through its sparse Cholesky factor (Eigen's
+// SimplicialLDLT, AMD ordering, the pattern analysed once), or a conjugate-gradient solve with an
+// incomplete-Cholesky preconditioner (Eigen) taken only as far as the iteration needs; which one
+// is LinearSolver's choice (gas_solver.hpp).
 #pragma once
 
 #include "dem_reference/gas/gas_solver.hpp"
 
 #include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
 #include <vector>
@@ -32,6 +35,7 @@ class PressureCorrection {
   void set_boundaries(const Boundaries& b) { boundaries_ = b; }
   void solve(GasFields& f, const std::array<Field, 3>& momentum, const Field& old_mass, double dt, double time,
              GasStepReport& report);
+  LinearSolver linear_solver() const { return solver_; }
 
  private:
   // The loosest relative residual asked of a correction's linear solve.
@@ -49,11 +53,15 @@ class PressureCorrection {
   void update_velocities(GasFields& f, const std::array<Field, 3>& momentum, double dt);
   double deficit(const GasFields& f, const Field& old_mass, double dt);  // fills deficit_, returns the largest relative one
   void build_jacobian(const GasFields& f, double dt);
+  // The correction for the deficit in deficit_, into correction_; the relative residual the
+  // conjugate gradients need is `tolerance` (the factor solves exactly).
+  void solve_correction(double tolerance, double time, GasStepReport& report);
 
   GridShape grid_;
   Boundaries boundaries_;
   GasProperties gas_;
   PressureSolveSettings settings_;
+  LinearSolver solver_;
   int first_face_[3] = {0, 0, 0}, end_face_[3] = {0, 0, 0};
   std::array<Field, 3> flux_;
   Eigen::VectorXd deficit_, correction_;
@@ -62,6 +70,8 @@ class PressureCorrection {
   // than in Eigen's default fill-reducing (AMD) one (1.7 times faster on the channel flow).
   Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,
                            Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::NaturalOrdering<int>>> cg_;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> factor_;
+  bool pattern_analysed_ = false;  // the Jacobian's pattern is the same every step
   std::vector<Eigen::Triplet<double>> triplets_;
 };
 
