@@ -3,6 +3,7 @@
 // independent value: Ergun's equation, a drag law's terminal velocity, conservation of mass and
 // momentum, hydrostatics in an accelerated frame, Poiseuille's parabola. Then the engine with gas:
 // restart and thread count bit for bit, and the errors a bad gas gives.
+#include "air_box_scene.hpp"
 #include "cli_sandbox.hpp"
 #include "dem_reference/coupling/drag_closures.hpp"
 #include "dem_reference/gas/gas_solver.hpp"
@@ -197,43 +198,10 @@ TEST_CASE("gas: an explicit step beyond its stability limit is a solver error th
   CHECK_THROWS_AS(nvs::dem::coupling::drag_closure_named("stoke"), nvs::InputError);
 }
 
-namespace {
-
-// 120 beads poured into a closed 4 x 4 x 8 mm box with air: the engine with the gas in its step.
-std::string air_box(const std::string& gas_extra) {
-  return R"(name = "air test box"
-t_end = 0.004
-time_step = 2e-6
-[material]
-e_n = 0.8
-e_t = 0.5
-mu = 0.3
-k_n = 20.0
-[fill]
-count = 120
-diameter = 0.5e-3
-lower = [0.0, 0.0, 0.0]
-upper = [4e-3, 4e-3, 8e-3]
-jitter = 0.5
-velocity_sd = 0.05
-seed = 5
-[box]
-lower = [0.0, 0.0, 0.0]
-upper = [4e-3, 4e-3, 8e-3]
-[gas]
-cells = [4, 4, 8]
-steps_per_gas_step = 10
-)" + gas_extra + R"(
-[output]
-checkpoint_every = 0.002
-)";
-}
-
-}  // namespace
 
 TEST_CASE("gas in the engine: restart and 1 or 2 threads bit for bit, gas snapshots, energy balance", "[gas][cli]") {
   Sandbox box;
-  const auto scene = box.write("air.toml", air_box(""));
+  const auto scene = box.write("air.toml", air_box_scene("", ""));
   const auto full = box.nvs("dem run " + quoted(scene) + " --out " + quoted(box.dir / "full") + " --json");
   INFO(full.err);
   REQUIRE(full.status == 0);
@@ -255,18 +223,18 @@ TEST_CASE("gas in the engine: restart and 1 or 2 threads bit for bit, gas snapsh
 
 TEST_CASE("gas in the engine: bad gas steps exit 2, a failed pressure solve exits 3 keeping the checkpoint", "[gas][cli][input]") {
   Sandbox box;
-  std::string text = air_box("");
+  std::string text = air_box_scene("", "");
   text.replace(text.find("steps_per_gas_step = 10"), 23, "time_step = 2.5e-5");
   const auto off = box.nvs("dem run " + quoted(box.write("off.toml", text)) + " --out " + quoted(box.dir / "off"));
   CHECK(off.status == 2);
   CHECK_THAT(off.err, Catch::Matchers::Contains("gas.time_step") && Catch::Matchers::Contains("whole multiple"));
-  const auto plate = box.nvs("dem run " + quoted(box.write("plate.toml", air_box("") + "[plate]\nLx = 4e-3\nLy = 4e-3\n")) + " --out " + quoted(box.dir / "p"));
+  const auto plate = box.nvs("dem run " + quoted(box.write("plate.toml", air_box_scene("", "") + "[plate]\nLx = 4e-3\nLy = 4e-3\n")) + " --out " + quoted(box.dir / "p"));
   CHECK(plate.status == 2);
   CHECK_THAT(plate.err, Catch::Matchers::Contains("[plate]") && Catch::Matchers::Contains("immersed boundaries"));
   // A run to its first checkpoint, then a restart that cannot meet its Newton tolerance.
-  REQUIRE(box.nvs("dem run " + quoted(box.write("good.toml", air_box(""))) + " --out " + quoted(box.dir / "run") + " --t-end 0.002").status == 0);
+  REQUIRE(box.nvs("dem run " + quoted(box.write("good.toml", air_box_scene("", ""))) + " --out " + quoted(box.dir / "run") + " --t-end 0.002").status == 0);
   const std::string kept = read_text(box.dir / "run" / "checkpoint.bin");
-  const auto failed = box.nvs("dem run " + quoted(box.write("strict.toml", air_box("newton_tolerance = 1e-300"))) + " --out " +
+  const auto failed = box.nvs("dem run " + quoted(box.write("strict.toml", air_box_scene("", "newton_tolerance = 1e-300"))) + " --out " +
                               quoted(box.dir / "run") + " --restart " + quoted(box.dir / "run" / "checkpoint.bin"));
   CHECK(failed.status == 3);
   CHECK_THAT(failed.err, Catch::Matchers::Contains("gas step 1") && Catch::Matchers::Contains("did not converge") &&

@@ -3,6 +3,7 @@
 // a bead settling in a replayed still gas against its drag law; and in the engine, the gas left
 // exactly as the particle-free recording whatever the particles do, with restart and threads bit
 // for bit, and the scene's one-way errors.
+#include "air_box_scene.hpp"
 #include "cli_sandbox.hpp"
 
 #include "common/error.hpp"
@@ -77,38 +78,9 @@ TEST_CASE("gas one-way: a bead settling in a replayed still gas reaches its drag
 
 namespace {
 
-// 120 beads poured into a closed box shaken in its own frame, with one-way coupled air.
+// The shared air box, shaken in its own frame at Gamma = 1 (250 Hz, a = 4 um), its air one-way coupled.
 std::string one_way_box(const std::string& gas_extra) {
-  return R"(name = "one-way air test box"
-t_end = 0.004
-time_step = 2e-6
-[material]
-e_n = 0.8
-e_t = 0.5
-mu = 0.3
-k_n = 20.0
-[fill]
-count = 120
-diameter = 0.5e-3
-lower = [0.0, 0.0, 0.0]
-upper = [4e-3, 4e-3, 8e-3]
-jitter = 0.5
-velocity_sd = 0.05
-seed = 5
-[box]
-lower = [0.0, 0.0, 0.0]
-upper = [4e-3, 4e-3, 8e-3]
-amplitude = [0.0, 0.0, 4e-6]
-frequency = 250.0
-frame = "box"
-[gas]
-cells = [4, 4, 8]
-steps_per_gas_step = 10
-coupling = "one-way"
-)" + gas_extra + R"(
-[output]
-checkpoint_every = 0.002
-)";
+  return air_box_scene("amplitude = [0.0, 0.0, 4e-6]\nfrequency = 250.0\nframe = \"box\"", "coupling = \"one-way\"\n" + gas_extra);
 }
 
 }  // namespace
