@@ -1,6 +1,6 @@
 // The gas snapshot (dem_reference/gas/gas_vtk.hpp): a VTK XML ImageData file whose extent, origin
 // and spacing are the grid's, and whose cell arrays, read back here by an independent parser, hold
-// each cell's porosity, absolute pressure, density and face-averaged velocity in VTK's cell order
+// each cell's porosity, absolute and gauge pressure, density and face-averaged velocity in VTK's cell order
 // (cell (i, j, k) at i + nx (j + ny k)).
 #include "cli_sandbox.hpp"
 
@@ -120,10 +120,12 @@ TEST_CASE("gas snapshot: ImageData with the grid's geometry and cell arrays in V
 
   const std::size_t cells = 3 * 2 * 4;
   const auto pressure = data_array(text, "pressure");
+  const auto gauge = data_array(text, "gauge_pressure");
   const auto density = data_array(text, "density");
   const auto porosity = data_array(text, "porosity");
   const auto velocity = data_array(text, "velocity");
   REQUIRE(pressure.values.size() == cells);
+  REQUIRE(gauge.values.size() == cells);
   REQUIRE(density.values.size() == cells);
   REQUIRE(porosity.values.size() == cells);
   CHECK(velocity.components == 3);
@@ -136,6 +138,7 @@ TEST_CASE("gas snapshot: ImageData with the grid's geometry and cell arrays in V
         const std::size_t at = static_cast<std::size_t>(i + n[0] * (j + n[1] * k));
         const double p = 101325.0 + 10.0 * i + 100.0 * j + 1000.0 * k;  // absolute, Pa
         CHECK(pressure.values[at] == Approx(p).epsilon(1e-12));
+        CHECK(gauge.values[at] == Approx(p - 101325.0).epsilon(1e-12));
         CHECK(density.values[at] == Approx(p * 0.029 / (8.314462618 * 293.0)).epsilon(1e-8));
         CHECK(porosity.values[at] == Approx(0.4 + 0.01 * i + 0.03 * j + 0.06 * k).epsilon(1e-8));
         const double u[3] = {0.5 * (expected_face(grid, 0, i, j, k) + expected_face(grid, 0, i + 1, j, k)),

@@ -29,6 +29,9 @@ void write_gas_snapshot(const std::filesystem::path& path, const GasSolver& solv
   each_cell([&](int i, int j, int k) { out << f.porosity(i, j, k) << '\n'; });
   out << "</DataArray>\n<DataArray type=\"Float64\" Name=\"pressure\" format=\"ascii\">\n";
   each_cell([&](int i, int j, int k) { out << p0 + f.pressure(i, j, k) << '\n'; });
+  // p - p0 beside p: nine digits of 1e5 Pa would round away the millipascals that drive the flow.
+  out << "</DataArray>\n<DataArray type=\"Float64\" Name=\"gauge_pressure\" format=\"ascii\">\n";
+  each_cell([&](int i, int j, int k) { out << f.pressure(i, j, k) << '\n'; });
   out << "</DataArray>\n<DataArray type=\"Float64\" Name=\"density\" format=\"ascii\">\n";
   each_cell([&](int i, int j, int k) { out << f.density(i, j, k) << '\n'; });
   out << "</DataArray>\n<DataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\" format=\"ascii\">\n";
