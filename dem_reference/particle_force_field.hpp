@@ -4,13 +4,18 @@
 // every steps_per_update() steps, before that step's force pass, from where the particles are, and
 // its forces are read-only during the (threaded) pass. The forces are held per particle in the
 // engine's order (reordered with the particles), so the trajectory is the same on any number of
-// threads.
+// threads. The engine lends the field its worker threads for the update; a field that uses them
+// must give the same result on any number of them.
 #pragma once
 
 #include "dem_reference/vec3.hpp"
 
 #include <cstddef>
 #include <vector>
+
+namespace nvs {
+class WorkerTeam;
+}
 
 namespace nvs::dem {
 
@@ -32,6 +37,8 @@ class ParticleForceField {
   // this field); a restart from them continues bit for bit.
   virtual std::vector<double> saved_state() const = 0;
   virtual void restore_state(const std::vector<double>& values) = 0;
+  // The engine's worker threads, for update() (null: run on the calling thread); they outlive the field's use.
+  virtual void share_threads(WorkerTeam*) {}
 };
 
 }  // namespace nvs::dem

@@ -71,6 +71,7 @@ Simulation::~Simulation() = default;
 
 void Simulation::set_force_field(std::unique_ptr<ParticleForceField> field) {
   field_ = std::move(field);
+  field_->share_threads(team_.get());
   removes_departed_ = false;
   state_.field_force.resize(state_.particles.size());
 }

@@ -3,6 +3,7 @@
 
 #include "common/elapsed.hpp"
 #include "common/error.hpp"
+#include "common/worker_team.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -25,7 +26,23 @@ void deposit(gas::Field& f, const NodeWeights& w, double amount) {
   for (int q = 0; q < 8; ++q) f.values()[w.index[q]] += w.weight[q] * amount;
 }
 
+// Particles per block of the threaded per-particle work.
+constexpr std::size_t particles_per_block = 1024;
+
+double sphere_volume(double radius) { return 4.0 / 3.0 * std::numbers::pi * radius * radius * radius; }
+
 }  // namespace
+
+template <class Visit>
+void GasCoupling::each_particle_block(std::size_t n, const Visit& visit) const {
+  const std::size_t blocks = (n + particles_per_block - 1) / particles_per_block;
+  auto block = [&](std::size_t b) { visit(b * particles_per_block, std::min(n, (b + 1) * particles_per_block)); };
+  if (team_ && team_->size() > 1 && blocks > 1) {
+    team_->for_each_block(blocks, block);
+  } else {
+    for (std::size_t b = 0; b < blocks; ++b) block(b);
+  }
+}
 
 GasCoupling::GasCoupling(gas::GasSolver gas, const CouplingSettings& settings)
     : gas_(std::move(gas)), settings_(settings) {
@@ -53,17 +70,21 @@ void GasCoupling::map_particles(const ParticleSnapshot& p) {
   solid_.fill(0.0);
   for (auto& s : face_solid_) s.fill(0.0);
   tally_.particles_outside = 0;
-  for (std::size_t a = 0; a < n; ++a) {
-    bool inside = lattice_weights(g, gas_.boundaries(), -1, f.porosity, p.position[a], weights_[a][0]);
-    for (int c = 0; c < 3 && inside; ++c) {
-      inside = lattice_weights(g, gas_.boundaries(), c, f.velocity[c], p.position[a], weights_[a][1 + c]);
+  each_particle_block(n, [&](std::size_t first, std::size_t last) {
+    for (std::size_t a = first; a < last; ++a) {
+      bool inside = lattice_weights(g, gas_.boundaries(), -1, f.porosity, p.position[a], weights_[a][0]);
+      for (int c = 0; c < 3 && inside; ++c) {
+        inside = lattice_weights(g, gas_.boundaries(), c, f.velocity[c], p.position[a], weights_[a][1 + c]);
+      }
+      inside_[a] = inside ? 1 : 0;
     }
-    if (!inside) {
+  });
+  for (std::size_t a = 0; a < n; ++a) {
+    if (!inside_[a]) {
       ++tally_.particles_outside;
       continue;
     }
-    inside_[a] = 1;
-    const double volume = 4.0 / 3.0 * std::numbers::pi * p.radius[a] * p.radius[a] * p.radius[a];
+    const double volume = sphere_volume(p.radius[a]);
     deposit(solid_, weights_[a][0], volume);
     for (int c = 0; c < 3; ++c) deposit(face_solid_[c], weights_[a][1 + c], volume);
   }
@@ -89,20 +110,26 @@ void GasCoupling::map_particles(const ParticleSnapshot& p) {
     f.drag_coefficient[c].fill(0.0);
     f.drag_source[c].fill(0.0);
   }
+  each_particle_block(n, [&](std::size_t first, std::size_t last) {
+    for (std::size_t a = first; a < last; ++a) {
+      if (!inside_[a]) continue;
+      const auto& w = weights_[a];
+      const double eps = std::min(1.0, interpolate(f.porosity, w[0]));
+      const double rho = interpolate(f.density, w[0]);
+      double slip2 = 0.0;
+      for (int c = 0; c < 3; ++c) {
+        const double slip = interpolate(f.velocity[c], w[1 + c]) - along(p.velocity[a], c);
+        slip2 += slip * slip;
+      }
+      const double d = 2.0 * p.radius[a];
+      const double re = d * rho * eps * std::sqrt(slip2) / air.viscosity;
+      drag_coefficient_[a] = 3.0 * std::numbers::pi * air.viscosity * d * drag_factor(settings_.closure, re, eps);
+    }
+  });
   for (std::size_t a = 0; a < n; ++a) {
     if (!inside_[a]) continue;
     const auto& w = weights_[a];
-    const double eps = std::min(1.0, interpolate(f.porosity, w[0]));
-    const double rho = interpolate(f.density, w[0]);
-    double slip2 = 0.0;
-    for (int c = 0; c < 3; ++c) {
-      const double slip = interpolate(f.velocity[c], w[1 + c]) - along(p.velocity[a], c);
-      slip2 += slip * slip;
-    }
-    const double d = 2.0 * p.radius[a];
-    const double re = d * rho * eps * std::sqrt(slip2) / air.viscosity;
-    const double beta = 3.0 * std::numbers::pi * air.viscosity * d * drag_factor(settings_.closure, re, eps);
-    drag_coefficient_[a] = beta;
+    const double beta = drag_coefficient_[a];
     for (int c = 0; c < 3; ++c) {
       deposit(f.drag_coefficient[c], w[1 + c], beta / cell_volume);
       deposit(f.drag_source[c], w[1 + c], beta * along(p.velocity[a], c) / cell_volume);
@@ -140,17 +167,19 @@ void GasCoupling::particle_forces(const ParticleSnapshot& p, std::vector<Vec3>& 
   }
   const std::size_t count = p.position.size();
   force.assign(count, Vec3{});
-  for (std::size_t a = 0; a < count; ++a) {
-    if (!inside_[a]) continue;
-    const auto& w = weights_[a];
-    const double volume = 4.0 / 3.0 * std::numbers::pi * p.radius[a] * p.radius[a] * p.radius[a];
-    double out[3];
-    for (int c = 0; c < 3; ++c) {
-      const double u = interpolate(f.velocity[c], w[1 + c]);
-      out[c] = drag_coefficient_[a] * (u - along(p.velocity[a], c)) - volume * interpolate(pressure_gradient_[c], w[1 + c]);
+  each_particle_block(count, [&](std::size_t first, std::size_t last) {
+    for (std::size_t a = first; a < last; ++a) {
+      if (!inside_[a]) continue;
+      const auto& w = weights_[a];
+      const double volume = sphere_volume(p.radius[a]);
+      double out[3];
+      for (int c = 0; c < 3; ++c) {
+        const double u = interpolate(f.velocity[c], w[1 + c]);
+        out[c] = drag_coefficient_[a] * (u - along(p.velocity[a], c)) - volume * interpolate(pressure_gradient_[c], w[1 + c]);
+      }
+      force[a] = {out[0], out[1], out[2]};
     }
-    force[a] = {out[0], out[1], out[2]};
-  }
+  });
 }
 
 void GasCoupling::update(const ParticleSnapshot& particles, double t, const Vec3& g, bool advance, std::vector<Vec3>& force) {

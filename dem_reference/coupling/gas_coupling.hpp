@@ -63,6 +63,9 @@ class GasCoupling final : public ParticleForceField {
   // (one-way: the levels replayed; the cycle is recorded again when the scene is built).
   std::vector<double> saved_state() const override;
   void restore_state(const std::vector<double>& values) override;
+  // The per-particle work (weights, drag coefficients, forces) runs on these threads in fixed
+  // blocks; the deposits onto the grid stay in particle order, so any thread count gives the same.
+  void share_threads(WorkerTeam* team) override { team_ = team; }
 
   gas::GasSolver& gas() { return gas_; }
   const gas::GasSolver& gas() const { return gas_; }
@@ -73,11 +76,15 @@ class GasCoupling final : public ParticleForceField {
  private:
   void map_particles(const ParticleSnapshot& particles);
   void particle_forces(const ParticleSnapshot& particles, std::vector<Vec3>& force);
+  // visit(first, last) over particles 0..n-1 in blocks of a fixed size, on the team if there is one.
+  template <class Visit>
+  void each_particle_block(std::size_t n, const Visit& visit) const;
 
   gas::GasSolver gas_;
   CouplingSettings settings_;
   CouplingTally tally_;
   std::optional<GasCycle> cycle_;  // one-way coupling only
+  WorkerTeam* team_ = nullptr;
   // Per particle: its weights on the cell centres and on each axis's faces (false: outside the box),
   // and its drag coefficient beta_a, from the last mapping.
   std::vector<std::array<NodeWeights, 4>> weights_;
