@@ -40,7 +40,8 @@ struct Simulation::ContactScratch {
 
 Simulation::Simulation(Particles particles, std::vector<PlaneWall> walls, std::optional<FlexiblePlate> plate,
                        const ContactMaterial& material, const EngineSettings& settings)
-    : walls_(std::move(walls)), plate_(std::move(plate)), law_(spring_dashpot_law(material)), settings_(settings) {
+    : schedule_(std::max(1u, settings.threads)), walls_(std::move(walls)), plate_(std::move(plate)),
+      law_(spring_dashpot_law(material)), settings_(settings) {
   state_.particles = std::move(particles);
   const std::size_t n = state_.particles.size();
   if (surface_count() > 32) {
@@ -55,7 +56,6 @@ Simulation::Simulation(Particles particles, std::vector<PlaneWall> walls, std::o
   size_particle_arrays();
   team_ = std::make_unique<WorkerTeam>(std::max(1u, settings_.threads));
   for (std::size_t k = 0; k < team_->size(); ++k) scratch_.push_back(std::make_unique<ContactScratch>());
-  claims_ = std::make_unique<RunClaim[]>(team_->size());
   takeovers_.resize(team_->size());
   removes_departed_ = plate_.has_value() && walls_.empty();
   if (plate_) plate_secant_ = std::sqrt(1.0 + std::pow(plate_->steepest_slope(), 2));
@@ -315,63 +315,10 @@ double Simulation::block_work(std::size_t block) const {
 }
 
 void Simulation::split_blocks() {
-  // Contiguous runs of blocks of about equal work, one per thread: a thread then mostly reads
-  // neighbours it wrote itself, instead of taking them from the other core's cache (interleaved
-  // blocks ran two threads at the speed of one, measured). A block's cost is its modelled work
-  // times the measured pace of the run it was in. The cut only moves work between threads, never
-  // changes a result.
-  measure_pace();
-  const std::size_t blocks = tallies_.size(), threads = team_->size();
-  std::vector<double> cost(blocks, 0.0);
-  for (std::size_t t = 0; t + 1 < segments_.size() && segment_pace_.size() == threads; ++t) {
-    for (std::size_t b = segments_[t]; b < std::min(segments_[t + 1], blocks); ++b) cost[b] = segment_pace_[t];
-  }
-  double total = 0.0;
-  for (std::size_t b = 0; b < blocks; ++b) {
-    cost[b] = block_work(b) * (cost[b] > 0.0 ? cost[b] : 1.0);
-    total += cost[b];
-  }
-  // The share of the work before the end of run k: k / threads, or with uneven_runs a tenth for
-  // the first run and the rest in equal parts.
-  constexpr double uneven_first_share = 0.1;
-  auto share_before = [&](std::size_t k) {
-    if (!settings_.uneven_runs) return static_cast<double>(k) / static_cast<double>(threads);
-    return uneven_first_share + (1.0 - uneven_first_share) * static_cast<double>(k - 1) / static_cast<double>(threads - 1);
-  };
-  segments_.assign(1, 0);
-  double done = 0.0;
-  for (std::size_t b = 0; b < blocks && segments_.size() < threads; ++b) {
-    done += cost[b];
-    if (done >= total * share_before(segments_.size())) segments_.push_back(b + 1);
-  }
-  while (segments_.size() <= threads) segments_.push_back(blocks);
-  steps_since_split_ = 0;
+  std::vector<double> work(tallies_.size());
+  for (std::size_t b = 0; b < work.size(); ++b) work[b] = block_work(b);
+  schedule_.split(work, settings_.uneven_runs);
   mark_shared_blocks();
-}
-
-void Simulation::measure_pace() {
-  // Each run's pace relative to the mean, once the busiest run has been timed for pace_window_s;
-  // half the new measurement and half the old, so that one interrupted window moves the cut only
-  // halfway.
-  const std::size_t threads = team_->size();
-  if (segment_seconds_.size() != threads) {
-    segment_seconds_.assign(threads, 0.0);
-    segment_work_.assign(threads, 0.0);
-  }
-  if (*std::max_element(segment_seconds_.begin(), segment_seconds_.end()) < pace_window_s) return;
-  std::vector<double> pace(threads, 1.0);
-  double mean = 0.0;
-  for (std::size_t t = 0; t < threads; ++t) {
-    if (segment_work_[t] > 0.0 && segment_seconds_[t] > 0.0) pace[t] = segment_seconds_[t] / segment_work_[t];
-    mean += pace[t] / static_cast<double>(threads);
-  }
-  const bool first = segment_pace_.size() != threads;
-  segment_pace_.resize(threads, 1.0);
-  for (std::size_t t = 0; t < threads; ++t) {
-    segment_pace_[t] = first ? pace[t] / mean : 0.5 * (segment_pace_[t] + pace[t] / mean);
-  }
-  segment_seconds_.assign(threads, 0.0);
-  segment_work_.assign(threads, 0.0);
 }
 
 void Simulation::mark_shared_blocks() {
@@ -379,8 +326,8 @@ void Simulation::mark_shared_blocks() {
   // of blocks receives forces from two threads.
   const std::size_t n = state_.particles.size();
   std::vector<std::size_t> segment_of(tallies_.size());
-  for (std::size_t t = 0; t + 1 < segments_.size(); ++t) {
-    for (std::size_t b = segments_[t]; b < segments_[t + 1]; ++b) segment_of[b] = t;
+  for (std::size_t t = 0; t < schedule_.runs(); ++t) {
+    for (std::size_t b = schedule_.first_block(t); b < schedule_.end_block(t); ++b) segment_of[b] = t;
   }
   gathers_reactions_.assign(n, 0);
   block_shared_.assign(tallies_.size(), 0);
@@ -910,52 +857,32 @@ void Simulation::force_block(std::size_t block, double spring_dt, std::size_t sc
   }
 }
 
-namespace {
-
-constexpr std::uint64_t taken_bit = std::uint64_t{1} << 63;
-std::uint32_t next_block(std::uint64_t word) { return static_cast<std::uint32_t>(word); }
-std::uint32_t run_end(std::uint64_t word) { return static_cast<std::uint32_t>((word & ~taken_bit) >> 32); }
-
-}  // namespace
-
 double Simulation::force_run(std::size_t run, double spring_dt, bool drift_next) {
   ContactScratch& scratch = *scratch_[run];
-  std::atomic<std::uint64_t>& claim = claims_[run].word;
   double work = 0.0;
-  std::uint64_t word = claim.load(std::memory_order_acquire);
-  while (next_block(word) < run_end(word)) {
-    // The end read with the claim: a thief that has moved it has left this block's partners alone.
-    if (!claim.compare_exchange_weak(word, word + 1, std::memory_order_acq_rel, std::memory_order_acquire)) continue;
-    const std::size_t b = next_block(word);
-    force_block(b, spring_dt, std::min(state_.particles.size(), std::size_t{run_end(word)} * particles_per_block), drift_next, scratch);
-    work += block_work(b);
-    ++word;
+  std::uint32_t block = 0, end = 0;
+  while (schedule_.claim(run, block, end)) {
+    force_block(block, spring_dt, std::min(state_.particles.size(), std::size_t{end} * particles_per_block), drift_next, scratch);
+    work += block_work(block);
   }
-  const std::size_t runs = segments_.size() - 1;
+  const std::size_t runs = schedule_.runs();
   for (std::size_t k = 1; k < runs; ++k) work += steal_blocks(run, (run + k) % runs, spring_dt, drift_next);
   return work;
 }
 
 double Simulation::steal_blocks(std::size_t thief, std::size_t victim, double spring_dt, bool drift_next) {
-  std::atomic<std::uint64_t>& claim = claims_[victim].word;
-  std::uint64_t word = claim.load(std::memory_order_acquire);
-  std::uint32_t first = 0, end = 0;
-  for (;;) {
-    const std::uint32_t next = next_block(word);
-    end = run_end(word);
-    if ((word & taken_bit) != 0 || end < next + least_blocks_to_take) return 0.0;
-    // Beyond every partner of the blocks claimed so far (the one in hand included).
+  // Beyond every partner of the blocks the victim has claimed (the one in hand included).
+  const std::size_t victim_first = schedule_.first_block(victim);
+  auto allowed = [&](std::uint32_t next) {
     std::uint32_t reach = 0;
-    for (std::size_t b = segments_[victim]; b < next; ++b) reach = std::max(reach, block_reach_[b]);
-    const auto past_reach = static_cast<std::uint32_t>(next > segments_[victim] ? reach / particles_per_block + 1 : 0);
-    // The tests' uneven runs take from the earliest block allowed at every other step, where the
-    // reach decides.
-    const bool earliest = settings_.uneven_runs && state_.steps % 2 == 1;
-    first = std::max(earliest ? next : next + (end - next) / 2, past_reach);
-    if (first >= end) return 0.0;
-    const std::uint64_t taken = taken_bit | static_cast<std::uint64_t>(first) << 32 | next;
-    if (claim.compare_exchange_weak(word, taken, std::memory_order_acq_rel, std::memory_order_acquire)) break;
-  }
+    for (std::size_t b = victim_first; b < next; ++b) reach = std::max(reach, block_reach_[b]);
+    return static_cast<std::uint32_t>(next > victim_first ? reach / particles_per_block + 1 : 0);
+  };
+  // The tests' uneven runs take from the earliest block allowed at every other step, where the
+  // reach decides.
+  const bool earliest = settings_.uneven_runs && state_.steps % 2 == 1;
+  std::uint32_t first = 0, end = 0;
+  if (!schedule_.take(victim, earliest, allowed, first, end)) return 0.0;
   // The taken particles with a partner before `first` gather their reactions, and their blocks wait.
   Takeover& taken = takeovers_[thief];
   const std::uint32_t from = first * static_cast<std::uint32_t>(particles_per_block);
@@ -1015,15 +942,11 @@ void Simulation::compute_forces(double spring_dt, bool drift_next) {
   largest_move_ = std::sqrt(max_move2);
   if (drift_next) choose_reference_velocity();
   choose_wall_scan(spring_dt);
-  const std::size_t runs = segments_.size() - 1;
-  for (std::size_t r = 0; r < runs; ++r) {
-    claims_[r].word.store(static_cast<std::uint64_t>(segments_[r + 1]) << 32 | segments_[r], std::memory_order_relaxed);
-  }
-  team_->for_each_block(runs, [&](std::size_t r) {
+  schedule_.open_claims();
+  team_->for_each_block(schedule_.runs(), [&](std::size_t r) {
     const auto start = std::chrono::steady_clock::now();
     const double work = force_run(r, spring_dt, drift_next);
-    segment_seconds_[r] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    segment_work_[r] += work;
+    schedule_.record(r, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), work);
   });
   bool any_shared = false;
   for (const std::uint8_t shared : block_shared_) any_shared = any_shared || shared;
@@ -1093,7 +1016,7 @@ void Simulation::advance(long long steps) {
     if (field_ && state_.steps % field_->steps_per_update() == 0) update_field(true);
     compute_forces(settings_.time_step, k + 1 < steps);
     particles_behind_ = true;
-    if (team_->size() > 1 && ++steps_since_split_ >= rebalance_steps) split_blocks();
+    if (team_->size() > 1 && schedule_.count_step()) split_blocks();
   }
   // The last step's kick wrote the velocities at the whole step; only the positions are behind.
   sync_particles(false);

@@ -41,6 +41,7 @@
 #include "dem_reference/particle_force_field.hpp"
 #include "dem_reference/particles.hpp"
 #include "dem_reference/plane_wall.hpp"
+#include "dem_reference/run_schedule.hpp"
 
 #include <atomic>
 #include <limits>
@@ -236,8 +237,8 @@ class Simulation {
   // thread works through at a time (its scratch space).
   template <class Task>
   void for_each_block(const Task& task) {
-    team_->for_each_block(segments_.size() - 1, [&](std::size_t t) {
-      for (std::size_t b = segments_[t]; b < segments_[t + 1]; ++b) {
+    team_->for_each_block(schedule_.runs(), [&](std::size_t t) {
+      for (std::size_t b = schedule_.first_block(t); b < schedule_.end_block(t); ++b) {
         if constexpr (std::is_invocable_v<Task, std::size_t, std::size_t>) {
           task(b, t);
         } else {
@@ -246,23 +247,13 @@ class Simulation {
       }
     });
   }
-  std::vector<std::size_t> segments_;  // thread t runs blocks [segments_[t], segments_[t + 1])
-  // The runs are cut by a model of each block's work (split_blocks) times each run's measured pace
-  // (seconds per unit of modelled work, each thread's time in the force pass over the work it did
-  // there, its own and what it took over). The pace is what the model misses, and on a virtual
-  // machine also how fast each core is lent: one of this machine's two cores ran the same
-  // one-thread job at 0.63 s and the other at 0.89 s, alone or together. It is
-  // measured over pace_window_s of the busiest run's time, across list builds (the work is counted
-  // at each step, so a build's reordering does not spoil it), and the runs are cut again at every
-  // build and after rebalance_steps steps without one.
+  // Thread t runs blocks [first_block(t), end_block(t)), cut by a model of each block's work
+  // (block_work) and each run's measured pace (run_schedule.hpp); the work is counted at each step,
+  // so a build's reordering does not spoil the pace.
+  RunSchedule schedule_;
   double block_work(std::size_t block) const;
-  void measure_pace();
-  std::vector<double> segment_seconds_, segment_work_, segment_pace_;
-  long long steps_since_split_ = 0;
-  static constexpr long long rebalance_steps = 500;
   // Chunks of rows per thread in the per-pair set-up after a build (as in the build itself).
   static constexpr std::size_t chunks_per_thread = 4;
-  static constexpr double pace_window_s = 0.02;
 
   std::vector<PlaneWall> walls_;
   std::vector<SurfaceNow> walls_now_;
@@ -354,25 +345,17 @@ class Simulation {
   std::vector<std::uint32_t> block_reach_;          // per block: the last partner of its rows (0 if none)
   std::vector<std::uint8_t> gathers_reactions_;  // per particle: a first partner in an earlier thread's run
   std::vector<std::uint8_t> block_shared_;       // per block: holds such a particle
-  // A thread that has finished its run takes over the second half of what is left of another's (a
-  // core of this virtual machine is sometimes lent for a fraction of a step, and no cut made in
-  // advance can follow that). Each run's next block and end are one atomic word: the owner claims
-  // its blocks one at a time from the front, a thief moves the end back once per step. The end
-  // it takes is beyond every partner of the blocks the owner has claimed, so the owner has added no
-  // reaction to a taken particle; the owner leaves the reactions on taken particles in pair_force_
-  // from then on (scatter_end), and a taken particle with a partner left to the owner gathers them
-  // after the wait, in the same order as always: the same sums bit for bit. The flags set for the
-  // taken run are put back after the step.
-  struct alignas(64) RunClaim {
-    std::atomic<std::uint64_t> word{0};  // next block (low 32 bits), end (the next 31), taken (top bit)
-  };
-  std::unique_ptr<RunClaim[]> claims_;
+  // A thread that has finished its run takes over the tail of another's (RunSchedule::take). The
+  // end it takes is beyond every partner of the blocks the owner has claimed, so the owner has
+  // added no reaction to a taken particle; the owner leaves the reactions on taken particles in
+  // pair_force_ from then on (scatter_end), and a taken particle with a partner left to the owner
+  // gathers them after the wait, in the same order as always: the same sums bit for bit. The flags
+  // set for the taken run are put back after the step.
   struct Takeover {
     std::vector<std::uint32_t> gathering, shared;  // particles and blocks flagged for this step
     long long count = 0;
   };
   std::vector<Takeover> takeovers_;  // per thief
-  static constexpr std::uint32_t least_blocks_to_take = 4;
   std::unique_ptr<WorkerTeam> team_;
   std::vector<std::unique_ptr<ContactScratch>> scratch_;  // one per thread
 };
