@@ -65,18 +65,4 @@ void RunSchedule::open_claims() {
   }
 }
 
-bool RunSchedule::claim(std::size_t run, std::uint32_t& block, std::uint32_t& end) {
-  std::atomic<std::uint64_t>& word_of_run = claims_[run].word;
-  std::uint64_t word = word_of_run.load(std::memory_order_acquire);
-  while (next_block(word) < run_end(word)) {
-    // The end read with the claim: a thief that has moved it has left this block's partners alone.
-    if (word_of_run.compare_exchange_weak(word, word + 1, std::memory_order_acq_rel, std::memory_order_acquire)) {
-      block = next_block(word);
-      end = run_end(word);
-      return true;
-    }
-  }
-  return false;
-}
-
 }  // namespace nvs::dem

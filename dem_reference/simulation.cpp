@@ -40,8 +40,8 @@ struct Simulation::ContactScratch {
 
 Simulation::Simulation(Particles particles, std::vector<PlaneWall> walls, std::optional<FlexiblePlate> plate,
                        const ContactMaterial& material, const EngineSettings& settings)
-    : schedule_(std::max(1u, settings.threads)), walls_(std::move(walls)), plate_(std::move(plate)),
-      law_(spring_dashpot_law(material)), settings_(settings) {
+    : walls_(std::move(walls)), plate_(std::move(plate)), law_(spring_dashpot_law(material)), settings_(settings),
+      schedule_(std::max(1u, settings.threads)) {
   state_.particles = std::move(particles);
   const std::size_t n = state_.particles.size();
   if (surface_count() > 32) {

@@ -247,10 +247,6 @@ class Simulation {
       }
     });
   }
-  // Thread t runs blocks [first_block(t), end_block(t)), cut by a model of each block's work
-  // (block_work) and each run's measured pace (run_schedule.hpp); the work is counted at each step,
-  // so a build's reordering does not spoil the pace.
-  RunSchedule schedule_;
   double block_work(std::size_t block) const;
   // Chunks of rows per thread in the per-pair set-up after a build (as in the build itself).
   static constexpr std::size_t chunks_per_thread = 4;
@@ -358,6 +354,10 @@ class Simulation {
   std::vector<Takeover> takeovers_;  // per thief
   std::unique_ptr<WorkerTeam> team_;
   std::vector<std::unique_ptr<ContactScratch>> scratch_;  // one per thread
+  // Thread t runs blocks [first_block(t), end_block(t)), cut by a model of each block's work
+  // (block_work) and each run's measured pace (run_schedule.hpp); the work is counted at each step,
+  // so a build's reordering does not spoil the pace.
+  RunSchedule schedule_;
 };
 
 // Number of particles per block of the force loop (fixed: it sets the summation order), and per
