@@ -58,6 +58,7 @@ class Reader {
  private:
   void take(void* out, std::size_t n) {
     if (bytes_.size() - at_ < n) fail("truncated");
+    if (n == 0) return;  // an empty array's data() may be null, and memcpy from or to null is undefined
     std::memcpy(out, bytes_.data() + at_, n);
     at_ += n;
   }
