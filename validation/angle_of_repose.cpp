@@ -1,10 +1,10 @@
 #include "validation/angle_of_repose.hpp"
 
+#include "validation/bed_surface.hpp"
+
 #include "common/error.hpp"
 #include "common/statistics.hpp"
 #include "dem_reference/scene_file.hpp"
-
-#include <gsl/gsl_fit.h>
 
 #include <algorithm>
 #include <chrono>
@@ -19,24 +19,11 @@ namespace {
 constexpr double column_width = 1e-3;  // m
 constexpr double flank_low = 0.2, flank_high = 0.8;
 
-double flank_angle(const std::vector<double>& x, const std::vector<double>& h) {
-  if (x.size() < 2) return std::nan("");
-  double c0 = 0.0, c1 = 0.0, cov00 = 0.0, cov01 = 0.0, cov11 = 0.0, sumsq = 0.0;
-  if (gsl_fit_linear(x.data(), 1, h.data(), 1, x.size(), &c0, &c1, &cov00, &cov01, &cov11, &sumsq) != 0) {
-    throw SolverError("angle of repose: the least-squares line through a flank failed (GSL)");
-  }
-  return std::atan(std::abs(c1)) * 180.0 / std::numbers::pi;
-}
-
 }  // namespace
 
 ReposeResult heap_flank_angles(const dem::Particles& p, double x_min, double x_max) {
-  const auto columns = static_cast<std::size_t>(std::ceil((x_max - x_min) / column_width));
-  std::vector<double> top(columns, 0.0);
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const auto c = static_cast<std::size_t>(std::clamp((p.x[i] - x_min) / column_width, 0.0, static_cast<double>(columns - 1)));
-    top[c] = std::max(top[c], p.z[i] + p.radius[i]);
-  }
+  const std::vector<double> top = surface_heights(p, x_min, x_max, column_width);
+  const std::size_t columns = top.size();
   const auto peak = static_cast<std::size_t>(std::max_element(top.begin(), top.end()) - top.begin());
   ReposeResult r;
   r.peak_height_m = top[peak];
@@ -50,8 +37,8 @@ ReposeResult heap_flank_angles(const dem::Particles& p, double x_min, double x_m
   }
   r.left_columns = static_cast<int>(lx.size());
   r.right_columns = static_cast<int>(rx.size());
-  r.left_deg = flank_angle(lx, lh);
-  r.right_deg = flank_angle(rx, rh);
+  r.left_deg = flank_angle_deg(lx, lh);
+  r.right_deg = flank_angle_deg(rx, rh);
   r.angle_deg = 0.5 * (r.left_deg + r.right_deg);
   r.particles = p.size();
   return r;
