@@ -115,6 +115,7 @@ void add_dem_commands(CLI::App& app) {
   run->add_flag("--no-snapshots", args->no_snapshots, "write no VTK snapshots (energies and checkpoints only)");
   run->add_flag("--json", args->json, "print one JSON object on stdout");
   run->callback([args, run] { run_verb(*args, run); });
+  add_dem_surface_command(*dem);
 
   struct ExportArgs {
     std::string scene, out, state;

@@ -13,6 +13,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 namespace nvs::dem {
 
@@ -55,6 +58,18 @@ SceneRunReport run_scene(const Scene& scene, const SceneRunOptions& options) {
   const long long checkpoint_every = interval_steps(scene.output.checkpoint_every, dt, std::max(1LL, run_steps));
 
   ensure_directory(options.out, "--out");
+  // The run's own copy of its scene, for what reads the run later (nvs dem surface).
+  if (!scene.source.empty()) {
+    const auto copy = options.out / "scene.toml";
+    std::error_code same;
+    if (!std::filesystem::equivalent(scene.source, copy, same)) {
+      std::ifstream in(scene.source, std::ios::binary);
+      if (!in) throw InputError(scene.source.string() + ": cannot be read again to copy it into --out");
+      std::ostringstream text;
+      text << in.rdbuf();
+      write_file_atomically(copy, text.str());
+    }
+  }
   if (options.write_snapshots) ensure_directory(options.out / "snapshots", "--out");
   PvdCollection pvd(options.out / "particles.pvd");
   PvdCollection gas_pvd(options.out / "gas.pvd");

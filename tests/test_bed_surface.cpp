@@ -1,14 +1,21 @@
 // The bed surface of validation/bed_surface.hpp on constructed beds whose heaps, slopes and
 // roughness are known: two heaps of set flank angles on a floor layer, a flat bed with bumps
-// smaller than the prominence, and a profile whose RMS is computed by hand.
+// smaller than the prominence, and a profile whose RMS is computed by hand; then `nvs dem surface`
+// on a run folder of such snapshots, cycle by cycle, with its tracked peaks.
+#include "cli_sandbox.hpp"
+
+#include "dem_reference/vtk_input.hpp"
+#include "dem_reference/vtk_output.hpp"
 #include "validation/bed_surface.hpp"
 
-#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
 
+using namespace nvs::test;
 using nvs::dem::Particles;
 namespace validation = nvs::validation;
 
@@ -77,4 +84,65 @@ TEST_CASE("bed surface: a flat bed's bumps are no heaps, and its roughness is th
   validation::HeapCriteria loose;
   loose.prominence = 0.5e-3;
   CHECK(validation::find_heaps(top, 0.0, 1e-3, loose).heaps.size() >= 9);
+}
+
+namespace {
+
+// Two heaps on a 3 mm layer in a 100 mm box, as in the first test, the second heap's peak at `x2`.
+Particles two_heaps(double x2, unsigned seed) {
+  auto heap = [](double x, double peak_x, double peak_h, double slope_deg) {
+    return peak_h - tan_deg(slope_deg) * std::abs(x - peak_x);
+  };
+  return bed_under([&](double x) { return 3e-3 + std::max({0.0, heap(x, 0.030, 8e-3, 18.0), heap(x, x2, 6e-3, 18.0)}); }, 0.1, 20000,
+                   seed);
+}
+
+}  // namespace
+
+TEST_CASE("dem surface: heaps per cycle from a run's snapshots, and their tracked peaks", "[validation][surface][cli]") {
+  // A run folder by hand: the box shaken at 10 Hz from phase 0, so its pressed instants are
+  // t = 0.075 s + k 0.1 s; snapshots at three of them (the second heap drifting by 1 mm a cycle)
+  // and one between, which no cycle takes.
+  Sandbox box;
+  box.write("scene.toml", R"(t_end = 1.0
+[[particle]]
+position = [0.05, 1e-3, 0.01]
+diameter = 0.5e-3
+[box]
+lower = [0.0, 0.0, 0.0]
+upper = [0.1, 2.1e-3, 0.05]
+amplitude = [0.0, 0.0, 1e-3]
+frequency = 10.0
+)");
+  fs::create_directories(box.dir / "snapshots");
+  nvs::dem::PvdCollection pvd(box.dir / "particles.pvd");
+  const double times[] = {0.075, 0.175, 0.225, 0.275};
+  for (int k = 0; k < 4; ++k) {
+    const std::string name = "snapshots/particles_" + std::to_string(k) + ".vtp";
+    nvs::dem::write_vtp_snapshot(box.dir / name, two_heaps(0.070 + 1e-3 * k, 10 + k));
+    pvd.add(times[k], name);
+  }
+  const auto read = nvs::dem::read_pvd(box.dir / "particles.pvd");
+  REQUIRE(read.size() == 4);
+  CHECK(nvs::dem::read_vtp_snapshot(read[0].file).position.size() == 40000);
+  const auto r = box.nvs("dem surface " + quoted(box.dir) + " --json --peaks " + quoted(box.dir / "peaks.csv") + " --out " +
+                         quoted(box.dir / "surface"));
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["cycles"] == nlohmann::json::array({0, 1, 2}));
+  CHECK(j["heap_count"] == nlohmann::json::array({2, 2, 2}));
+  for (const auto& a : j["heap_angle_deg"]) CHECK(a.get<double>() == Approx(18.0).margin(0.5));
+  REQUIRE(j["surface_roughness_m"].size() == 3);
+  CHECK(fs::exists(box.dir / "surface" / "surface_profiles.csv"));
+  // Six peaks, two heaps, each kept through the three cycles.
+  const std::string peaks = read_text(box.dir / "peaks.csv");
+  CHECK(peaks.rfind("t,heap,x,z\n", 0) == 0);
+  CHECK(std::count(peaks.begin(), peaks.end(), '\n') == 7);
+  CHECK(peaks.find(",2,") == std::string::npos);
+  // No scene beside the snapshots, and none given: exit 2 naming it.
+  fs::remove(box.dir / "scene.toml");
+  const auto none = box.nvs("dem surface " + quoted(box.dir));
+  CHECK(none.status == 2);
+  CHECK_THAT(none.err, Catch::Matchers::Contains("scene.toml"));
 }

@@ -111,6 +111,7 @@ TEST_CASE("gas one-way in the engine: the gas is the particle-free recording, re
   REQUIRE(full.status == 0);
   const auto j = nlohmann::json::parse(full.out);
   CHECK(j["gas"]["coupling"] == "one-way");
+  CHECK(read_text(box.dir / "full" / "scene.toml") == read_text(scene_file));  // the run's own copy of its scene
   CHECK(j["gas"]["one_way_cycles"].get<int>() >= 2);
   CHECK(j["gas"]["one_way_change"].get<double>() <= 1e-3);
   CHECK(j["energy_end"]["gas_work"].get<double>() != 0.0);

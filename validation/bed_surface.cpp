@@ -25,15 +25,20 @@ std::size_t lowest(const std::vector<double>& top, std::size_t first, std::size_
 }  // namespace
 
 std::vector<double> surface_heights(const dem::Particles& p, double x_min, double x_max, double column_width) {
+  return surface_heights(p.size(), p.x.data(), p.z.data(), p.radius.data(), x_min, x_max, column_width);
+}
+
+std::vector<double> surface_heights(std::size_t n, const double* x, const double* z, const double* radius, double x_min, double x_max,
+                                    double column_width) {
   if (!(x_max > x_min) || !(column_width > 0.0)) {
     throw InputError("bed surface: the range [" + std::to_string(x_min) + ", " + std::to_string(x_max) + "] m and the column width " +
                      std::to_string(column_width) + " m must be non-empty and positive");
   }
   const auto columns = static_cast<std::size_t>(std::ceil((x_max - x_min) / column_width));
   std::vector<double> top(columns, 0.0);
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const auto c = static_cast<std::size_t>(std::clamp((p.x[i] - x_min) / column_width, 0.0, static_cast<double>(columns - 1)));
-    top[c] = std::max(top[c], p.z[i] + p.radius[i]);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto c = static_cast<std::size_t>(std::clamp((x[i] - x_min) / column_width, 0.0, static_cast<double>(columns - 1)));
+    top[c] = std::max(top[c], z[i] + radius[i]);
   }
   return top;
 }

@@ -20,6 +20,9 @@ namespace nvs::validation {
 // particles whose centre lies in each (those beyond the ends count in the end columns); 0 where
 // there are none.
 std::vector<double> surface_heights(const dem::Particles& particles, double x_min, double x_max, double column_width);
+// The same for n particles given by their centres' x and z and their radii.
+std::vector<double> surface_heights(std::size_t n, const double* x, const double* z, const double* radius, double x_min, double x_max,
+                                    double column_width);
 
 // arctan |slope| in degrees of the least-squares line through (x, h); NaN for fewer than 2 points.
 double flank_angle_deg(const std::vector<double>& x, const std::vector<double>& h);

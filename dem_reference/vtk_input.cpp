@@ -1,0 +1,96 @@
+// Reading nvs's own VTK particle snapshots and their collection (vtk_input.hpp).
+#include "dem_reference/vtk_input.hpp"
+
+#include "common/error.hpp"
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace nvs::dem {
+
+namespace {
+
+std::string read_all(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string() + ": cannot be read");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The value of attribute `name` in the tag that starts at `at`, or empty.
+std::string attribute(const std::string& text, std::size_t at, const std::string& name) {
+  const std::size_t end = text.find('>', at);
+  const std::string key = " " + name + "=\"";
+  const std::size_t where = text.find(key, at);
+  if (where == std::string::npos || where > end) return {};
+  const std::size_t first = where + key.size();
+  return text.substr(first, text.find('"', first) - first);
+}
+
+// The numbers of the DataArray whose tag begins at `tag`, `count` of them.
+std::vector<double> numbers_of(const std::string& text, std::size_t tag, std::size_t count, const std::filesystem::path& path,
+                               const std::string& what) {
+  const std::size_t first = text.find('>', tag), last = text.find("</DataArray>", tag);
+  if (first == std::string::npos || last == std::string::npos) throw InputError(path.string() + ": " + what + ": unterminated DataArray");
+  std::istringstream in(text.substr(first + 1, last - first - 1));
+  std::vector<double> values;
+  values.reserve(count);
+  double v = 0.0;
+  while (values.size() < count && in >> v) values.push_back(v);
+  if (values.size() != count) {
+    throw InputError(path.string() + ": " + what + ": " + std::to_string(values.size()) + " numbers where " + std::to_string(count) +
+                     " are expected");
+  }
+  return values;
+}
+
+}  // namespace
+
+std::vector<SnapshotEntry> read_pvd(const std::filesystem::path& pvd) {
+  const std::string text = read_all(pvd);
+  std::vector<SnapshotEntry> entries;
+  for (std::size_t at = text.find("<DataSet"); at != std::string::npos; at = text.find("<DataSet", at + 1)) {
+    const std::string time = attribute(text, at, "timestep"), file = attribute(text, at, "file");
+    if (time.empty() || file.empty()) throw InputError(pvd.string() + ": a DataSet without its timestep or file");
+    SnapshotEntry e;
+    try {
+      std::size_t used = 0;
+      e.time = std::stod(time, &used);
+      if (used != time.size()) throw std::invalid_argument(time);
+    } catch (const std::exception&) {
+      throw InputError(pvd.string() + ": timestep '" + time + "' is not a number");
+    }
+    e.file = pvd.parent_path() / file;
+    entries.push_back(e);
+  }
+  if (entries.empty()) throw InputError(pvd.string() + ": no snapshots listed");
+  return entries;
+}
+
+SnapshotParticles read_vtp_snapshot(const std::filesystem::path& vtp) {
+  const std::string text = read_all(vtp);
+  const std::size_t piece = text.find("<Piece");
+  if (text.find("type=\"PolyData\"") == std::string::npos || piece == std::string::npos) {
+    throw InputError(vtp.string() + ": not a VTK PolyData snapshot");
+  }
+  const std::string points = attribute(text, piece, "NumberOfPoints");
+  std::size_t n = 0;
+  try {
+    n = static_cast<std::size_t>(std::stoull(points));
+  } catch (const std::exception&) {
+    throw InputError(vtp.string() + ": NumberOfPoints '" + points + "' is not a count");
+  }
+  const std::size_t positions = text.find("<DataArray", text.find("<Points>", piece));
+  const std::size_t radii = text.find("Name=\"radius\"", piece);
+  if (positions == std::string::npos || radii == std::string::npos) throw InputError(vtp.string() + ": no positions or no radii");
+  const std::vector<double> xyz = numbers_of(text, positions, 3 * n, vtp, "positions");
+  SnapshotParticles p;
+  p.radius = numbers_of(text, text.rfind("<DataArray", radii), n, vtp, "radii");
+  p.position.resize(n);
+  for (std::size_t i = 0; i < n; ++i) p.position[i] = {xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]};
+  return p;
+}
+
+}  // namespace nvs::dem

@@ -1,0 +1,44 @@
+// A shaken bed's surface cycle by cycle (thesis chapter 3: the Faraday heap forming and
+// coarsening), from a run's particle snapshots, for `nvs dem surface`. In each cycle of the drive
+// (box displacement a sin(omega t + phase)) the snapshot nearest the instant where the bed is
+// pressed hardest on the floor (omega t + phase = 3 pi / 2: the box at its lowest, accelerating
+// up) is taken, if one lies within an eighth of a period of it, and its surface analysed
+// (bed_surface.hpp). Heap peaks are tracked from cycle to
+// cycle: a peak continues the heap whose peak of the cycle before is nearest, within
+// `link_distance`; one with none is a new heap; each heap of the cycle before continues at most
+// once. The tracked peaks are what `nvs coarsen1d fit-c` reads (t, heap, x, z).
+#pragma once
+
+#include "dem_reference/vtk_input.hpp"
+#include "validation/bed_surface.hpp"
+
+#include <vector>
+
+namespace nvs::validation {
+
+struct SurfaceOptions {
+  double frequency = 0.0;       // Hz, the drive's
+  double phase = 0.0;           // rad, the drive's phase
+  double x_min = 0.0, x_max = 0.0;  // m, the box along x
+  double column_width = 1e-3;   // m, two bead diameters
+  HeapCriteria criteria;
+  double link_distance = 5e-3;  // m, the farthest a tracked peak moves in a cycle
+};
+
+struct CycleSurface {
+  long long cycle = 0;  // round((omega t + phase - 3 pi / 2) / 2 pi)
+  double time = 0.0;    // s, of the snapshot
+  std::vector<double> top;
+  BedSurface surface;
+};
+
+std::vector<CycleSurface> surface_by_cycle(const std::vector<dem::SnapshotEntry>& snapshots, const SurfaceOptions& options);
+
+struct TrackedPeak {
+  double time = 0.0;
+  int heap = 0;
+  double x = 0.0, z = 0.0;
+};
+std::vector<TrackedPeak> track_peaks(const std::vector<CycleSurface>& cycles, double link_distance);
+
+}  // namespace nvs::validation
