@@ -3,6 +3,13 @@ add_executable(nvs_plate_chladni_bench EXCLUDE_FROM_ALL plate_chladni_bench.cpp)
 target_link_libraries(nvs_plate_chladni_bench PRIVATE nvs::plate_mechanics nvs::chladni_theory nvs_warnings)
 add_executable(nvs_coarsen2d_bench EXCLUDE_FROM_ALL coarsen2d_bench.cpp)
 target_link_libraries(nvs_coarsen2d_bench PRIVATE nvs::coarsen2d nvs_warnings)
+add_executable(nvs_gas_linear_solvers_bench EXCLUDE_FROM_ALL gas_linear_solvers.cpp)
+target_link_libraries(nvs_gas_linear_solvers_bench PRIVATE nvs::gas nvs_warnings)
+add_custom_target(bench-gas-linear-solvers
+  COMMAND $<TARGET_FILE:nvs_gas_linear_solvers_bench>
+  DEPENDS nvs_gas_linear_solvers_bench
+  USES_TERMINAL
+  COMMENT "the gas pressure correction: Cholesky factor against ICCG")
 add_custom_target(bench
   COMMAND ${PROJECT_SOURCE_DIR}/bench/coarsen1d_bench.sh
   COMMAND $<TARGET_FILE:nvs_plate_chladni_bench>

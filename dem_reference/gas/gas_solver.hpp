@@ -29,8 +29,8 @@ namespace nvs::dem::gas {
 // AMD ordering) costs one factorisation a step and a back-substitution a correction; conjugate
 // gradients with an incomplete-Cholesky preconditioner cost O(cells) per iteration and a number
 // of iterations that grows with the grid. On a grid one cell thick the factor stays small (fill
-// ~ N log N) and wins by 3-6 times; in 3D its fill grows as the cross-section cubed and ICCG wins
-// beyond about 8 x 8 cells across (docs/gas.md, "Linear solver").
+// ~ N log N) and wins by 2-4 times; in 3D its fill grows as the cross-section cubed and ICCG wins
+// beyond about 8 x 8 cells across (docs/gas.md, "Linear solver", bench/gas_linear_solvers.cpp).
 enum class LinearSolver { automatic, cholesky, iccg };
 
 // The solver `automatic` stands for on this grid: Cholesky where some axis is one cell thick or the

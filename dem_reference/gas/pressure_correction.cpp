@@ -14,7 +14,8 @@ namespace nvs::dem::gas {
 
 namespace {
 // The largest cross-section (product of the two smaller cell counts) a 3D grid's Cholesky factor
-// still beats ICCG on: 8 x 8 x 100 cells 1.3 times faster, 10 x 10 x 40 2.4 times slower.
+// still beats ICCG on: 8 x 8 x 100 cells 1.15 times faster, 10 x 10 x 40 3.1 times slower
+// (bench/gas_linear_solvers.cpp).
 constexpr long long largest_factored_cross_section = 64;
 }  // namespace
 
