@@ -15,6 +15,7 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <numbers>
 #include <sstream>
 
 namespace nvs::cli {
@@ -38,7 +39,7 @@ void surface_verb(const SurfaceArgs& a) {
   const dem::Scene scene = dem::load_scene(scene_file);
   if (!scene.box) throw InputError(scene_file.string() + ": the scene has no [box] to take the surface across");
   validation::SurfaceOptions o;
-  o.frequency = scene.box->motion.omega / (2.0 * M_PI);
+  o.frequency = scene.box->motion.omega / (2.0 * std::numbers::pi);
   o.phase = scene.box->motion.phase;
   o.x_min = scene.box->lower.x;
   o.x_max = scene.box->upper.x;

@@ -2,6 +2,7 @@
 
 #include "common/error.hpp"
 #include "common/number_format.hpp"
+#include "common/whole_count.hpp"
 
 #include <toml++/toml.h>
 
@@ -276,10 +277,11 @@ void read_gas(TableReader& r, const std::optional<BoxSpec>& box, GasSpec& g) {
     const char* axes[3] = {"x", "y", "z"};
     for (std::size_t k = 0; k < 3; ++k) {
       const double ratio = lengths[k] / sizes[k];
-      const double whole = std::round(ratio);
+      double whole = 0.0;
+      const bool cells_fit = is_whole_count(ratio, whole);
       const std::string what = std::string("axis ") + axes[k] + ": the box's length " + format_double(lengths[k]) +
                                " m over the cell size " + format_double(sizes[k]) + " m is " + format_double(ratio);
-      if (whole < 1.0 || std::abs(ratio - whole) > 1e-9 * ratio) {
+      if (!cells_fit) {
         r.fail(cell_size, "cell_size", what + ", not a whole number of cells (at least 1)");
       }
       if (whole > static_cast<double>(std::numeric_limits<int>::max())) r.fail(cell_size, "cell_size", what + " cells: too many");

@@ -3,6 +3,7 @@
 
 #include "common/error.hpp"
 #include "common/number_format.hpp"
+#include "common/whole_count.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -13,8 +14,6 @@ namespace {
 
 // Particle steps per gas step when the scene names neither a gas step nor a count.
 constexpr long long default_steps_per_gas_step = 50;
-// How close to a whole number of particle steps a gas time step must be.
-constexpr double whole_multiple_tolerance = 1e-9;
 
 gas::SideKind side_kind(const std::string& name) {
   if (name == "no-slip") return gas::SideKind::no_slip;
@@ -34,8 +33,8 @@ long long steps_per_gas_step(const Scene& s, double dt) {
   if (g.steps_per_gas_step) return *g.steps_per_gas_step;
   if (!g.time_step) return default_steps_per_gas_step;
   const double ratio = *g.time_step / dt;
-  const double whole = std::round(ratio);
-  if (whole < 1.0 || std::abs(ratio - whole) > whole_multiple_tolerance * ratio) {
+  double whole = 0.0;
+  if (!is_whole_count(ratio, whole)) {
     throw InputError(where(s) + ": key 'gas.time_step': " + format_double(*g.time_step) +
                      " s is not a whole multiple of the particle time step " + format_double(dt) + " s (ratio " +
                      format_double(ratio) + ")");

@@ -4,7 +4,6 @@
 #include "common/error.hpp"
 
 #include <cmath>
-#include <limits>
 #include <map>
 #include <numbers>
 

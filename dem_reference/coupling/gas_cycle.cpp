@@ -4,6 +4,7 @@
 #include "common/elapsed.hpp"
 #include "common/error.hpp"
 #include "common/number_format.hpp"
+#include "common/whole_count.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -14,8 +15,6 @@ namespace nvs::dem::coupling {
 
 namespace {
 
-// How close to a whole number of gas steps the period must be.
-constexpr double whole_multiple_tolerance = 1e-9;
 // The most memory the kept cycle may take.
 constexpr double largest_cycle_bytes = 4.0 * 1024 * 1024 * 1024;
 
@@ -36,8 +35,8 @@ GasCycle::GasCycle(gas::GasSolver& gas, const GasCycleSettings& settings) : sett
                      format_double(dt) + " s must be positive");
   }
   const double ratio = settings.period / dt;
-  const double whole = std::round(ratio);
-  if (whole < 1.0 || std::abs(ratio - whole) > whole_multiple_tolerance * ratio) {
+  double whole = 0.0;
+  if (!is_whole_count(ratio, whole)) {
     throw InputError("one-way coupling: the period " + format_double(settings.period) + " s is not a whole number of gas steps of " +
                      format_double(dt) + " s (" + format_double(ratio) + "); choose the gas step as the period over a whole number");
   }
