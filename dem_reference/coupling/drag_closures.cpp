@@ -4,6 +4,7 @@
 #include "common/error.hpp"
 
 #include <cmath>
+#include <numbers>
 
 namespace nvs::dem::coupling {
 
@@ -18,8 +19,10 @@ double beetstra(double re, double eps) {
   const double phi = 1.0 - eps;
   const double low_re = 10.0 * phi / eps + eps * eps * eps * (1.0 + 1.5 * std::sqrt(phi));
   if (re <= 0.0) return low_re;
-  const double bracket = (1.0 / eps + 3.0 * eps * phi + 8.4 * std::pow(re, -0.343)) /
-                         (1.0 + std::pow(10.0, 3.0 * phi) * std::pow(re, -(1.0 + 4.0 * phi) / 2.0));
+  // The powers of Re and of 10 through one logarithm: 10^(3 phi) Re^(-(1 + 4 phi)/2) is one exponential.
+  const double log_re = std::log(re);
+  const double bracket = (1.0 / eps + 3.0 * eps * phi + 8.4 * std::exp(-0.343 * log_re)) /
+                         (1.0 + std::exp(3.0 * phi * std::numbers::ln10 - (1.0 + 4.0 * phi) / 2.0 * log_re));
   return low_re + 0.413 * re / (24.0 * eps) * bracket;  // eq. 2.10
 }
 

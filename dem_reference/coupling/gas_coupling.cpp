@@ -16,16 +16,6 @@ namespace {
 
 double along(const Vec3& v, int a) { return a == 0 ? v.x : a == 1 ? v.y : v.z; }
 
-double interpolate(const gas::Field& f, const NodeWeights& w) {
-  double sum = 0.0;
-  for (int q = 0; q < 8; ++q) sum += w.weight[q] * f.values()[w.index[q]];
-  return sum;
-}
-
-void deposit(gas::Field& f, const NodeWeights& w, double amount) {
-  for (int q = 0; q < 8; ++q) f.values()[w.index[q]] += w.weight[q] * amount;
-}
-
 // Particles per block of the threaded per-particle work.
 constexpr std::size_t particles_per_block = 1024;
 
@@ -41,6 +31,15 @@ void GasCoupling::each_particle_block(std::size_t n, const Visit& visit) const {
     team_->for_each_block(blocks, block);
   } else {
     for (std::size_t b = 0; b < blocks; ++b) block(b);
+  }
+}
+
+template <class Visit>
+void GasCoupling::each_field(std::size_t fields, const Visit& visit) const {
+  if (team_ && team_->size() > 1) {
+    team_->for_each_block(fields, visit);
+  } else {
+    for (std::size_t l = 0; l < fields; ++l) visit(l);
   }
 }
 
@@ -64,30 +63,26 @@ void GasCoupling::map_particles(const ParticleSnapshot& p) {
   const gas::GridShape& g = gas_.grid();
   gas::GasFields& f = gas_.fields();
   const std::size_t n = p.position.size();
-  weights_.resize(n);
+  nodes_.resize(n);
+  volume_.resize(n);
   inside_.assign(n, 0);
   drag_coefficient_.assign(n, 0.0);
-  solid_.fill(0.0);
-  for (auto& s : face_solid_) s.fill(0.0);
-  tally_.particles_outside = 0;
   each_particle_block(n, [&](std::size_t first, std::size_t last) {
     for (std::size_t a = first; a < last; ++a) {
-      bool inside = lattice_weights(g, gas_.boundaries(), -1, f.porosity, p.position[a], weights_[a][0]);
-      for (int c = 0; c < 3 && inside; ++c) {
-        inside = lattice_weights(g, gas_.boundaries(), c, f.velocity[c], p.position[a], weights_[a][1 + c]);
-      }
-      inside_[a] = inside ? 1 : 0;
+      inside_[a] = point_nodes(g, gas_.boundaries(), p.position[a], nodes_[a]) ? 1 : 0;
+      volume_[a] = sphere_volume(p.radius[a]);
     }
   });
-  for (std::size_t a = 0; a < n; ++a) {
-    if (!inside_[a]) {
-      ++tally_.particles_outside;
-      continue;
+  tally_.particles_outside = static_cast<long long>(std::count(inside_.begin(), inside_.end(), std::uint8_t{0}));
+  // The volumes onto the cell centres (lattice -1) and each axis's faces.
+  each_field(4, [&](std::size_t l) {
+    const int lattice = static_cast<int>(l) - 1;
+    gas::Field& solid = lattice < 0 ? solid_ : face_solid_[lattice];
+    solid.fill(0.0);
+    for (std::size_t a = 0; a < n; ++a) {
+      if (inside_[a]) deposit(solid, nodes_[a], lattice, volume_[a]);
     }
-    const double volume = sphere_volume(p.radius[a]);
-    deposit(solid_, weights_[a][0], volume);
-    for (int c = 0; c < 3; ++c) deposit(face_solid_[c], weights_[a][1 + c], volume);
-  }
+  });
   const double cell_volume = g.cell_volume();
   const double eps_min = settings_.minimum_porosity;
   auto porosity_of = [&](double solid) {
@@ -106,19 +101,15 @@ void GasCoupling::map_particles(const ParticleSnapshot& p) {
   }
   // Drag coefficients from the gas at the start of the step (eq. 2.8), weighted onto the faces.
   const gas::GasProperties& air = gas_.gas();
-  for (int c = 0; c < 3; ++c) {
-    f.drag_coefficient[c].fill(0.0);
-    f.drag_source[c].fill(0.0);
-  }
   each_particle_block(n, [&](std::size_t first, std::size_t last) {
     for (std::size_t a = first; a < last; ++a) {
       if (!inside_[a]) continue;
-      const auto& w = weights_[a];
-      const double eps = std::min(1.0, interpolate(f.porosity, w[0]));
-      const double rho = interpolate(f.density, w[0]);
+      const PointNodes& at = nodes_[a];
+      const double eps = std::min(1.0, interpolate(f.porosity, at, -1));
+      const double rho = interpolate(f.density, at, -1);
       double slip2 = 0.0;
       for (int c = 0; c < 3; ++c) {
-        const double slip = interpolate(f.velocity[c], w[1 + c]) - along(p.velocity[a], c);
+        const double slip = interpolate(f.velocity[c], at, c) - along(p.velocity[a], c);
         slip2 += slip * slip;
       }
       const double d = 2.0 * p.radius[a];
@@ -126,15 +117,18 @@ void GasCoupling::map_particles(const ParticleSnapshot& p) {
       drag_coefficient_[a] = 3.0 * std::numbers::pi * air.viscosity * d * drag_factor(settings_.closure, re, eps);
     }
   });
-  for (std::size_t a = 0; a < n; ++a) {
-    if (!inside_[a]) continue;
-    const auto& w = weights_[a];
-    const double beta = drag_coefficient_[a];
-    for (int c = 0; c < 3; ++c) {
-      deposit(f.drag_coefficient[c], w[1 + c], beta / cell_volume);
-      deposit(f.drag_source[c], w[1 + c], beta * along(p.velocity[a], c) / cell_volume);
+  // beta_a and beta_a v_a onto each axis's faces (fields 2c and 2c + 1).
+  each_field(6, [&](std::size_t l) {
+    const int c = static_cast<int>(l / 2);
+    const bool source = l % 2 == 1;
+    gas::Field& target = source ? f.drag_source[c] : f.drag_coefficient[c];
+    target.fill(0.0);
+    for (std::size_t a = 0; a < n; ++a) {
+      if (!inside_[a]) continue;
+      const double beta = drag_coefficient_[a];
+      deposit(target, nodes_[a], c, source ? beta * along(p.velocity[a], c) / cell_volume : beta / cell_volume);
     }
-  }
+  });
 }
 
 void GasCoupling::particle_forces(const ParticleSnapshot& p, std::vector<Vec3>& force) {
@@ -170,12 +164,11 @@ void GasCoupling::particle_forces(const ParticleSnapshot& p, std::vector<Vec3>& 
   each_particle_block(count, [&](std::size_t first, std::size_t last) {
     for (std::size_t a = first; a < last; ++a) {
       if (!inside_[a]) continue;
-      const auto& w = weights_[a];
-      const double volume = sphere_volume(p.radius[a]);
+      const PointNodes& at = nodes_[a];
       double out[3];
       for (int c = 0; c < 3; ++c) {
-        const double u = interpolate(f.velocity[c], w[1 + c]);
-        out[c] = drag_coefficient_[a] * (u - along(p.velocity[a], c)) - volume * interpolate(pressure_gradient_[c], w[1 + c]);
+        const double u = interpolate(f.velocity[c], at, c);
+        out[c] = drag_coefficient_[a] * (u - along(p.velocity[a], c)) - volume_[a] * interpolate(pressure_gradient_[c], at, c);
       }
       force[a] = {out[0], out[1], out[2]};
     }

@@ -64,7 +64,8 @@ class GasCoupling final : public ParticleForceField {
   std::vector<double> saved_state() const override;
   void restore_state(const std::vector<double>& values) override;
   // The per-particle work (weights, drag coefficients, forces) runs on these threads in fixed
-  // blocks; the deposits onto the grid stay in particle order, so any thread count gives the same.
+  // blocks, and the deposits one field to a thread, each in particle order, so any thread count
+  // gives the same.
   void share_threads(WorkerTeam* team) override { team_ = team; }
 
   gas::GasSolver& gas() { return gas_; }
@@ -79,16 +80,21 @@ class GasCoupling final : public ParticleForceField {
   // visit(first, last) over particles 0..n-1 in blocks of a fixed size, on the team if there is one.
   template <class Visit>
   void each_particle_block(std::size_t n, const Visit& visit) const;
+  // visit(l) for l in [0, fields): each call fills one field of the grid alone (its deposits in
+  // particle order), the fields on the team's threads if there is one.
+  template <class Visit>
+  void each_field(std::size_t fields, const Visit& visit) const;
 
   gas::GasSolver gas_;
   CouplingSettings settings_;
   CouplingTally tally_;
   std::optional<GasCycle> cycle_;  // one-way coupling only
   WorkerTeam* team_ = nullptr;
-  // Per particle: its weights on the cell centres and on each axis's faces (false: outside the box),
-  // and its drag coefficient beta_a, from the last mapping.
-  std::vector<std::array<NodeWeights, 4>> weights_;
+  // Per particle, from the last mapping: its nodes on the lattices, whether it is inside the box,
+  // its volume and its drag coefficient beta_a.
+  std::vector<PointNodes> nodes_;
   std::vector<std::uint8_t> inside_;
+  std::vector<double> volume_;
   std::vector<double> drag_coefficient_;
   gas::Field solid_;                          // solid volume per cell
   std::array<gas::Field, 3> face_solid_;      // per face

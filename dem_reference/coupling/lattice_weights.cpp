@@ -1,5 +1,4 @@
-// Trilinear weights to the eight nearest nodes of one lattice of the staggered grid
-// (lattice_weights.hpp).
+// A point's nodes on the cell centres and on the faces along each axis (lattice_weights.hpp).
 #include "dem_reference/coupling/lattice_weights.hpp"
 
 #include <cmath>
@@ -10,51 +9,35 @@ namespace {
 
 double along(const Vec3& v, int a) { return a == 0 ? v.x : a == 1 ? v.y : v.z; }
 
-// The two nodes along one axis and the weight of the upper one.
-struct AxisNodes {
-  int low = 0, high = 0;
-  double upper_weight = 0.0;
-};
+// The nodes along one axis of `cells` cells, at position s in cell widths from the lower side:
+// faces lie at whole multiples, centres half a cell above them.
+AxisNodes nodes_along(double s_box, int cells, bool periodic, bool faces) {
+  const double s = faces ? s_box : s_box - 0.5;
+  int low = static_cast<int>(std::floor(s));
+  if (faces && low >= cells) low = cells - 1;  // a point on the last face
+  AxisNodes n{low, low + 1, s - low};
+  if (periodic) {
+    n.low = (n.low % cells + cells) % cells;
+    n.high = n.high % cells;
+  } else if (!faces) {
+    // Beyond the first or last cell centre the ghost node's weight goes to its mirror inside.
+    if (n.low < 0) n.low = 0;
+    if (n.high > cells - 1) n.high = cells - 1;
+  }
+  return n;
+}
 
 }  // namespace
 
-bool lattice_weights(const gas::GridShape& grid, const gas::Boundaries& sides, int lattice, const gas::Field& field,
-                     const Vec3& point, NodeWeights& out) {
-  AxisNodes nodes[3];
+bool point_nodes(const gas::GridShape& grid, const gas::Boundaries& sides, const Vec3& point, PointNodes& out) {
   for (int a = 0; a < 3; ++a) {
     const int cells = grid.cells[a];
     const double s_box = (along(point, a) - grid.lower_along(a)) / grid.spacing_along(a);
     if (!(s_box >= 0.0 && s_box <= cells)) return false;
     const bool periodic = gas::side(sides, a, 0).kind == gas::SideKind::periodic;
-    const bool faces = lattice == a;  // nodes at whole multiples of h along this axis
-    const double s = faces ? s_box : s_box - 0.5;
-    int low = static_cast<int>(std::floor(s));
-    if (faces && low >= cells) low = cells - 1;  // a point on the last face
-    AxisNodes& n = nodes[a];
-    n.upper_weight = s - low;
-    n.low = low;
-    n.high = low + 1;
-    if (periodic) {
-      n.low = (n.low % cells + cells) % cells;
-      n.high = n.high % cells;
-    } else if (!faces) {
-      // Beyond the first or last cell centre the ghost node's weight goes to its mirror inside.
-      if (n.low < 0) n.low = 0;
-      if (n.high > cells - 1) n.high = cells - 1;
-    }
+    out.centre[a] = nodes_along(s_box, cells, periodic, false);
+    out.face[a] = nodes_along(s_box, cells, periodic, true);
   }
-  int q = 0;
-  for (int dk = 0; dk < 2; ++dk)
-    for (int dj = 0; dj < 2; ++dj)
-      for (int di = 0; di < 2; ++di, ++q) {
-        const int i = di ? nodes[0].high : nodes[0].low;
-        const int j = dj ? nodes[1].high : nodes[1].low;
-        const int k = dk ? nodes[2].high : nodes[2].low;
-        out.index[q] = field.index(i, j, k);
-        out.weight[q] = (di ? nodes[0].upper_weight : 1.0 - nodes[0].upper_weight) *
-                        (dj ? nodes[1].upper_weight : 1.0 - nodes[1].upper_weight) *
-                        (dk ? nodes[2].upper_weight : 1.0 - nodes[2].upper_weight);
-      }
   return true;
 }
 

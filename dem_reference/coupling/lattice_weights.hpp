@@ -5,6 +5,10 @@
 // deposited whole), and across a periodic side they wrap round. The same weights carry a
 // particle's volume and drag to the grid and the gas velocity, density and pressure gradient back,
 // so what the particles are given is exactly what the gas loses.
+//
+// The four lattices differ only along one axis each (the faces of axis c are offset from the
+// centres by half a cell along c alone), so a point's nodes are found once per axis for both kinds
+// (point_nodes) and a lattice's eight weights are products of three of them.
 #pragma once
 
 #include "dem_reference/gas/gas_boundaries.hpp"
@@ -15,14 +19,47 @@
 
 namespace nvs::dem::coupling {
 
-struct NodeWeights {
-  std::array<std::size_t, 8> index{};  // into a Field of the lattice (Field::index)
-  std::array<double, 8> weight{};
+// The two nodes around a point along one axis, and the weight of the upper one.
+struct AxisNodes {
+  int low = 0, high = 0;
+  double upper_weight = 0.0;
 };
 
-// lattice -1: cell centres; 0, 1, 2: the faces of that axis. `field` is any field on that lattice
-// (for its indexing). False if the point lies outside the grid's box.
-bool lattice_weights(const gas::GridShape& grid, const gas::Boundaries& sides, int lattice, const gas::Field& field,
-                     const Vec3& point, NodeWeights& out);
+// A point's nodes along each axis, on the cell centres and on the faces of that axis.
+struct PointNodes {
+  std::array<AxisNodes, 3> centre, face;
+};
+
+// False if the point lies outside the grid's box.
+bool point_nodes(const gas::GridShape& grid, const gas::Boundaries& sides, const Vec3& point, PointNodes& out);
+
+// visit(index, weight) for the eight nodes of `lattice` (-1: cell centres; 0, 1, 2: the faces of
+// that axis) around the point; `field` is any field on that lattice (for its indexing).
+template <class Visit>
+void for_each_node(const gas::Field& field, const PointNodes& p, int lattice, const Visit& visit) {
+  const AxisNodes& x = lattice == 0 ? p.face[0] : p.centre[0];
+  const AxisNodes& y = lattice == 1 ? p.face[1] : p.centre[1];
+  const AxisNodes& z = lattice == 2 ? p.face[2] : p.centre[2];
+  auto offsets = [](const AxisNodes& a, std::size_t stride) {
+    return std::array<std::size_t, 2>{static_cast<std::size_t>(a.low) * stride, static_cast<std::size_t>(a.high) * stride};  // never negative
+  };
+  auto weights = [](const AxisNodes& a) { return std::array<double, 2>{1.0 - a.upper_weight, a.upper_weight}; };
+  const auto ix = offsets(x, field.stride(0)), iy = offsets(y, field.stride(1)), iz = offsets(z, field.stride(2));
+  const auto wx = weights(x), wy = weights(y), wz = weights(z);
+  const std::size_t base = field.index(0, 0, 0);
+  for (int dk = 0; dk < 2; ++dk)
+    for (int dj = 0; dj < 2; ++dj)
+      for (int di = 0; di < 2; ++di) visit(base + ix[di] + iy[dj] + iz[dk], wx[di] * wy[dj] * wz[dk]);
+}
+
+inline double interpolate(const gas::Field& f, const PointNodes& p, int lattice) {
+  double sum = 0.0;
+  for_each_node(f, p, lattice, [&](std::size_t at, double w) { sum += w * f.values()[at]; });
+  return sum;
+}
+
+inline void deposit(gas::Field& f, const PointNodes& p, int lattice, double amount) {
+  for_each_node(f, p, lattice, [&](std::size_t at, double w) { f.values()[at] += w * amount; });
+}
 
 }  // namespace nvs::dem::coupling

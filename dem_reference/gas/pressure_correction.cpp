@@ -158,12 +158,21 @@ void PressureCorrection::build_jacobian(const GasFields& f, double dt) {
           }
     }
   }
-  jacobian_.setFromTriplets(triplets_.begin(), triplets_.end());
+  // The pattern is the same every step: after the first, each entry is added straight into its
+  // place in the compressed matrix.
+  if (!pattern_analysed_ || entry_slot_.size() != triplets_.size()) {
+    jacobian_.setFromTriplets(triplets_.begin(), triplets_.end());
+    jacobian_.makeCompressed();
+    entry_slot_.clear();
+    for (const auto& t : triplets_) entry_slot_.push_back(&jacobian_.coeffRef(t.row(), t.col()) - jacobian_.valuePtr());
+    if (solver_ == LinearSolver::cholesky) factor_.analyzePattern(jacobian_);
+    pattern_analysed_ = true;
+  } else {
+    double* values = jacobian_.valuePtr();
+    std::fill(values, values + jacobian_.nonZeros(), 0.0);
+    for (std::size_t t = 0; t < triplets_.size(); ++t) values[entry_slot_[t]] += triplets_[t].value();
+  }
   if (solver_ == LinearSolver::cholesky) {
-    if (!pattern_analysed_) {
-      factor_.analyzePattern(jacobian_);
-      pattern_analysed_ = true;
-    }
     factor_.factorize(jacobian_);
     if (factor_.info() != Eigen::Success) {
       throw SolverError("gas pressure solve: the Cholesky factorisation of the Jacobian failed (not positive definite)");

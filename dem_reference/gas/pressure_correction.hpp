@@ -73,6 +73,7 @@ class PressureCorrection {
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> factor_;
   bool pattern_analysed_ = false;  // the Jacobian's pattern is the same every step
   std::vector<Eigen::Triplet<double>> triplets_;
+  std::vector<std::ptrdiff_t> entry_slot_;  // where each of triplets_ adds into jacobian_'s values
 };
 
 }  // namespace nvs::dem::gas
