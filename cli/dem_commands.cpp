@@ -56,7 +56,7 @@ void run_verb(const RunArgs& a, CLI::App* verb) {
                    {"adaptive_skin", scene.adaptive_skin}, {"last_skin", r.last_skin},
                    {"energy_start", energy_json(r.energy_start)}, {"energy_end", energy_json(r.energy_end)}};
   if (r.gas) {
-    const double gas_seconds = r.gas->mapping_seconds + r.gas->explicit_seconds + r.gas->pressure_seconds;
+    const double gas_seconds = r.gas->seconds;
     j["gas"] = {{"steps", r.gas->steps}, {"seconds", gas_seconds}, {"mapping_seconds", r.gas->mapping_seconds},
                 {"explicit_seconds", r.gas->explicit_seconds}, {"pressure_seconds", r.gas->pressure_seconds},
                 {"newton_iterations", r.gas->newton_iterations}, {"cg_iterations", r.gas->cg_iterations},

@@ -148,7 +148,7 @@ SceneRunReport run_scene(const Scene& scene, const SceneRunOptions& options) {
   report.energy_end = sim->energy();
   if (gas) {
     const coupling::CouplingTally& t = gas->tally();
-    report.gas = SceneRunReport::GasCost{t.gas_steps, t.mapping_seconds, t.explicit_seconds, t.pressure_seconds,
+    report.gas = SceneRunReport::GasCost{t.gas_steps, t.seconds, t.mapping_seconds, t.explicit_seconds, t.pressure_seconds,
                                          t.newton_iterations, t.cg_iterations, t.largest_deficit,
                                          t.clipped_cells, t.particles_outside,
                                          gas::linear_solver_name(gas->gas().linear_solver()),

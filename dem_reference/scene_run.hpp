@@ -47,7 +47,8 @@ struct SceneRunReport {
   // With a [gas] table: the gas steps of the run and where their time went.
   struct GasCost {
     long long steps = 0;
-    double mapping_seconds = 0.0, explicit_seconds = 0.0, pressure_seconds = 0.0;
+    double seconds = 0.0;  // wall time, all parts together
+    double mapping_seconds = 0.0, explicit_seconds = 0.0, pressure_seconds = 0.0;  // each part's own time
     long long newton_iterations = 0, cg_iterations = 0;
     double largest_deficit = 0.0;
     long long clipped_cells = 0;      // cells and faces held at the least porosity, summed over the steps

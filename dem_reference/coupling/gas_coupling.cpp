@@ -183,6 +183,7 @@ void GasCoupling::update(const ParticleSnapshot& particles, double t, const Vec3
     map_particles(particles);
     particle_forces(particles, force);
     tally_.mapping_seconds += seconds_since(start);
+    tally_.seconds += seconds_since(start);
     return;
   }
   map_particles(particles);
@@ -212,6 +213,7 @@ void GasCoupling::update(const ParticleSnapshot& particles, double t, const Vec3
   particle_forces(particles, force);
   mapping += seconds_since(back);
   tally_.mapping_seconds += mapping;
+  tally_.seconds += seconds_since(start);
 }
 
 namespace {

@@ -45,6 +45,9 @@ struct CouplingTally {
   double largest_deficit = 0.0;          // the largest relative mass deficit at the end of a step
   long long clipped_cells = 0;           // cells or faces held at minimum_porosity, summed over steps
   long long particles_outside = 0;       // particles outside the gas's box at the last update
+  double seconds = 0.0;  // wall time of the updates, all parts together
+  // Each part's own time: the mapping (weights, porosity, drag, forces), and the gas step's explicit
+  // terms and pressure solve, which run side by side on a team (GasStepReport).
   double mapping_seconds = 0.0, explicit_seconds = 0.0, pressure_seconds = 0.0;
   // One-way coupling: the cycles the particle-free gas took to repeat, its last change, the time
   // the recording took (before the run), and the levels replayed.
@@ -66,7 +69,10 @@ class GasCoupling final : public ParticleForceField {
   // The per-particle work (weights, drag coefficients, forces) runs on these threads in fixed
   // blocks, and the deposits one field to a thread, each in particle order, so any thread count
   // gives the same.
-  void share_threads(WorkerTeam* team) override { team_ = team; }
+  void share_threads(WorkerTeam* team) override {
+    team_ = team;
+    gas_.share_threads(team);
+  }
 
   gas::GasSolver& gas() { return gas_; }
   const gas::GasSolver& gas() const { return gas_; }

@@ -9,6 +9,7 @@
 #include "dem_reference/gas/pressure_correction.hpp"
 
 #include "common/number_format.hpp"
+#include "common/worker_team.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -76,51 +77,72 @@ void GasSolver::set_uniform_velocity(const Vec3& u) {
 GasStepReport GasSolver::step(double dt, const Vec3& g, double time) {
   if (!(dt > 0.0)) throw InputError("gas step: the time step must be positive");
   GasStepReport report;
+  const auto start = std::chrono::steady_clock::now();
   refresh_ghosts();
   check_stability(dt, time, report);
-  const auto start = std::chrono::steady_clock::now();
   // [eps rho]^n of every cell, and A^n (eq. 2.17) plus dt alpha on every face.
-  Field old_mass(grid_.cells, 0.0);
-  for (std::size_t v = 0; v < old_mass.values().size(); ++v) {
-    old_mass.values()[v] = fields_.porosity_old.values()[v] * fields_.density.values()[v];
-  }
-  std::array<Field, 3> flux;
+  Field& old_mass = old_mass_;
+  old_mass = fields_.porosity_old;
+  for (std::size_t v = 0; v < old_mass.values().size(); ++v) old_mass.values()[v] *= fields_.density.values()[v];
+  std::array<Field, 3>& flux = mass_flux_;
   mass_fluxes(fields_, fields_.density, flux);
-  for (int c = 0; c < 3; ++c) {
-    Field& a = explicit_momentum_[c];
-    a.fill(0.0);
-    add_convection(grid_, fields_, flux, c, a);
-    add_viscous_stress(grid_, fields_, gas_.viscosity, c, a);
-    const Field& eps = fields_.face_porosity_old[c];
-    const Field& u = fields_.velocity[c];
-    const Field& alpha = fields_.drag_source[c];
-    const Offset e = unit(c);
-    const double gc = component(g, c);
-    const auto& n = a.points();
-    for (int k = 0; k < n[2]; ++k)
-      for (int j = 0; j < n[1]; ++j)
-        for (int i = 0; i < n[0]; ++i) {
-          const double rho_f = on_face(fields_.density, e, i, j, k);
-          const double eps_rho = eps(i, j, k) * rho_f;
-          a(i, j, k) = eps_rho * u(i, j, k) + dt * (a(i, j, k) + eps_rho * gc + alpha(i, j, k));
-        }
+  // The pressure correction's Jacobian (eq. 2.21, from the new porosity and drag and the old
+  // density) and the three components' explicit momenta read the same fields and write apart, so
+  // they run side by side on a team: the Jacobian first, as it takes the longest.
+  const double setting_up = seconds_since(start);
+  double own_seconds[4] = {0.0, 0.0, 0.0, 0.0};
+  auto part = [&](std::size_t b) {
+    const auto part_start = std::chrono::steady_clock::now();
+    if (b == 0) {
+      pressure_->prepare(fields_, dt);
+    } else {
+      explicit_momentum(static_cast<int>(b) - 1, flux, dt, g);
+    }
+    own_seconds[b] = seconds_since(part_start);
+  };
+  if (team_ && team_->size() > 1) {
+    team_->for_each_block(4, part);
+  } else {
+    for (std::size_t b = 0; b < 4; ++b) part(b);
   }
-  report.explicit_seconds = seconds_since(start);
+  report.explicit_seconds = setting_up + own_seconds[1] + own_seconds[2] + own_seconds[3];
   const auto pressure_start = std::chrono::steady_clock::now();
-  const Field p_old = fields_.pressure, rho_old = fields_.density;
-  const std::array<Field, 3> u_old = fields_.velocity;
+  // The old level, to leave the fields at if the pressure does not converge.
+  saved_pressure_ = fields_.pressure;
+  saved_density_ = fields_.density;
+  saved_velocity_ = fields_.velocity;
   try {
     pressure_->solve(fields_, explicit_momentum_, old_mass, dt, time, report);
   } catch (...) {
-    fields_.pressure = p_old;
-    fields_.density = rho_old;
-    fields_.velocity = u_old;
+    fields_.pressure = saved_pressure_;
+    fields_.density = saved_density_;
+    fields_.velocity = saved_velocity_;
     throw;
   }
-  report.pressure_seconds = seconds_since(pressure_start);
+  report.pressure_seconds = own_seconds[0] + seconds_since(pressure_start);
   fields_.porosity_old = fields_.porosity;
   for (int c = 0; c < 3; ++c) fields_.face_porosity_old[c] = fields_.face_porosity[c];
   return report;
+}
+
+void GasSolver::explicit_momentum(int c, const std::array<Field, 3>& flux, double dt, const Vec3& g) {
+  Field& a = explicit_momentum_[c];
+  a.fill(0.0);
+  add_convection(grid_, fields_, flux, c, a);
+  add_viscous_stress(grid_, fields_, gas_.viscosity, c, a);
+  const Field& eps = fields_.face_porosity_old[c];
+  const Field& u = fields_.velocity[c];
+  const Field& alpha = fields_.drag_source[c];
+  const Offset e = unit(c);
+  const double gc = component(g, c);
+  const auto& n = a.points();
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i) {
+        const double rho_f = on_face(fields_.density, e, i, j, k);
+        const double eps_rho = eps(i, j, k) * rho_f;
+        a(i, j, k) = eps_rho * u(i, j, k) + dt * (a(i, j, k) + eps_rho * gc + alpha(i, j, k));
+      }
 }
 
 void GasSolver::check_stability(double dt, double time, GasStepReport& report) const {

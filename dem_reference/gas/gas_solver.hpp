@@ -23,6 +23,10 @@
 #include <array>
 #include <memory>
 
+namespace nvs {
+class WorkerTeam;
+}
+
 namespace nvs::dem::gas {
 
 // How each Newton correction's linear system is solved. A sparse Cholesky factor (fill-reducing
@@ -66,8 +70,10 @@ struct GasStepReport {
   double relative_deficit = 0.0;  // the largest |D| dt / (eps rho) at the end
   double courant = 0.0;           // the largest |u| dt / h at the old level
   double viscous_number = 0.0;    // the largest nu dt sum 1/h^2 (explicit viscous stress: at most 1/2)
-  double explicit_seconds = 0.0;  // convection and viscous stress
-  double pressure_seconds = 0.0;  // the Newton iterations with their linear solves
+  // Each part's own time (on a team the explicit terms and the Jacobian run side by side, so the
+  // parts may add up to more than the step's wall time).
+  double explicit_seconds = 0.0;  // ghosts, stability check, mass fluxes, convection and viscous stress
+  double pressure_seconds = 0.0;  // the Jacobian and the Newton iterations with their linear solves
 };
 
 class PressureCorrection;
@@ -109,16 +115,26 @@ class GasSolver {
   void set_uniform_velocity(const Vec3& u);
   // The ghosts of every field, from the current interior values (after fields are written).
   void refresh_ghosts();
+  // The explicit momenta and the Jacobian of a step run side by side on these threads (each part
+  // writes its own fields, so any thread count gives the same).
+  void share_threads(WorkerTeam* team) { team_ = team; }
 
  private:
   void check_stability(double dt, double time, GasStepReport& report) const;
+  // A^n of eq. 2.17 plus dt (eps rho g + alpha) on the faces of component c.
+  void explicit_momentum(int c, const std::array<Field, 3>& flux, double dt, const Vec3& g);
   GridShape grid_;
   Boundaries boundaries_;
   GasProperties gas_;
   PressureSolveSettings settings_;
   GasFields fields_;
   std::array<Field, 3> explicit_momentum_;  // A^n of eq. 2.17, per face
+  // A step's work space, kept between steps: [eps rho]^n per cell, the mass fluxes, and the old
+  // level's pressure, density and velocities.
+  Field old_mass_, saved_pressure_, saved_density_;
+  std::array<Field, 3> mass_flux_, saved_velocity_;
   std::unique_ptr<PressureCorrection> pressure_;
+  WorkerTeam* team_ = nullptr;
 };
 
 }  // namespace nvs::dem::gas

@@ -219,7 +219,6 @@ void PressureCorrection::solve(GasFields& f, const std::array<Field, 3>& momentu
                         format_double(largest) + " after " + std::to_string(iteration) + " Newton iterations (tolerance " +
                         format_double(settings_.newton_tolerance) + ")");
     }
-    if (iteration == 0) build_jacobian(f, dt);
     // An iterative correction is solved only as far as this iteration needs: to bring the largest deficit
     // from `largest` under the tolerance, the residual's 2-norm must fall by newton_tolerance /
     // largest, and by 1/sqrt(cells) more, as the largest entry can be that far above the 2-norm's

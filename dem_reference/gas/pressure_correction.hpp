@@ -33,6 +33,9 @@ class PressureCorrection {
   // guess). `momentum` is A^n + dt alpha on each face; `old_mass` is [eps rho]^n of each cell.
   // The sides' values changed (their kinds stay).
   void set_boundaries(const Boundaries& b) { boundaries_ = b; }
+  // The step's Jacobian from the fields as they stand before its first iteration (the new porosity
+  // and drag, the old density), factorised; called before solve, once a step.
+  void prepare(const GasFields& f, double dt) { build_jacobian(f, dt); }
   void solve(GasFields& f, const std::array<Field, 3>& momentum, const Field& old_mass, double dt, double time,
              GasStepReport& report);
   LinearSolver linear_solver() const { return solver_; }
