@@ -28,7 +28,7 @@ struct RunArgs {
   std::string scene, out, restart;
   unsigned threads = 1;
   double t_end = 0.0;
-  bool json = false, no_snapshots = false;
+  bool json = false, no_snapshots = false, drop_gas = false;
 };
 
 void run_verb(const RunArgs& a, CLI::App* verb) {
@@ -41,6 +41,11 @@ void run_verb(const RunArgs& a, CLI::App* verb) {
     o.t_end = a.t_end;
   }
   if (!a.restart.empty()) o.restart = a.restart;
+  if (a.drop_gas && a.restart.empty()) throw InputError("--drop-gas: only with --restart (it switches off the gas of a checkpoint)");
+  if (a.drop_gas && scene.gas) {
+    throw InputError("--drop-gas: scene " + a.scene + " has a [gas] table; restart the checkpoint in its vacuum twin (the scene without it)");
+  }
+  if (a.drop_gas) o.gas_on_restart = dem::GasOnRestart::drop;
   o.write_snapshots = !a.no_snapshots;
   if (a.threads < 1) throw InputError("--threads = 0: must be at least 1");
   const auto r = dem::run_scene(scene, o);
@@ -112,6 +117,8 @@ void add_dem_commands(CLI::App& app) {
   run->add_option("--threads", args->threads, "threads (results are identical for any count)");
   run->add_option("--t-end", args->t_end, "end time (s), overriding the scene's t_end");
   run->add_option("--restart", args->restart, "continue from this checkpoint (DIR/checkpoint.bin of a run of the same scene)");
+  run->add_flag("--drop-gas", args->drop_gas,
+                "with --restart: a checkpoint of a run with air goes on in this scene without a gas (the air removed)");
   run->add_flag("--no-snapshots", args->no_snapshots, "write no VTK snapshots (energies and checkpoints only)");
   run->add_flag("--json", args->json, "print one JSON object on stdout");
   run->callback([args, run] { run_verb(*args, run); });

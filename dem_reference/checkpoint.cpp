@@ -113,7 +113,7 @@ void write_checkpoint(const std::filesystem::path& path, const Simulation& sim) 
   write_file_atomically(path, w.bytes_);
 }
 
-void restore_checkpoint(const std::filesystem::path& path, Simulation& sim) {
+void restore_checkpoint(const std::filesystem::path& path, Simulation& sim, GasOnRestart gas) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("checkpoint " + path.string() + ": cannot be opened");
   Reader r(std::string(std::istreambuf_iterator<char>(in), {}), path.string());
@@ -160,9 +160,11 @@ void restore_checkpoint(const std::filesystem::path& path, Simulation& sim) {
     field_state = r.array<double>();
   }
   if (!r.at_end()) r.fail("trailing bytes");
-  if (has_field && !sim.force_field()) r.fail("holds a gas; the scene has none");
+  const bool drop_gas = has_field && !sim.force_field();
+  if (drop_gas && gas == GasOnRestart::refuse) r.fail("holds a gas; the scene has none (--drop-gas switches it off)");
+  if (drop_gas) s.field_force.clear();
   sim.restore(std::move(s));
-  if (has_field) sim.force_field()->restore_state(field_state);
+  if (has_field && !drop_gas) sim.force_field()->restore_state(field_state);
 }
 
 }  // namespace nvs::dem

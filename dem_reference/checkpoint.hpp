@@ -14,8 +14,15 @@ namespace nvs::dem {
 
 void write_checkpoint(const std::filesystem::path& path, const Simulation& simulation);
 
-// Reads a checkpoint and restores it into `simulation` (built from the same scene). InputError
-// naming the file when it is not a checkpoint, is truncated, or belongs to another scene.
-void restore_checkpoint(const std::filesystem::path& path, Simulation& simulation);
+// What a restart does with the gas of a checkpoint written with one when the scene has none.
+enum class GasOnRestart {
+  refuse,  // InputError: the scene is not the one the checkpoint was written for
+  drop,    // the gas is switched off: the particles go on in vacuum (its work so far stays in the energy budget)
+};
+
+// Reads a checkpoint and restores it into `simulation` (built from the same scene, or from its
+// vacuum twin with GasOnRestart::drop). InputError naming the file when it is not a checkpoint, is
+// truncated, or belongs to another scene.
+void restore_checkpoint(const std::filesystem::path& path, Simulation& simulation, GasOnRestart gas = GasOnRestart::refuse);
 
 }  // namespace nvs::dem

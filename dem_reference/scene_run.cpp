@@ -43,7 +43,7 @@ SceneRunReport run_scene(const Scene& scene, const SceneRunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   SceneRunReport report;
   auto sim = build_simulation(scene, options.threads, &report.parameters);
-  if (options.restart) restore_checkpoint(*options.restart, *sim);
+  if (options.restart) restore_checkpoint(*options.restart, *sim, options.gas_on_restart);
   const double dt = report.parameters.time_step;
   const double t_end = options.t_end.value_or(scene.t_end);
   const long long last_step = std::llround(t_end / dt);

@@ -14,6 +14,7 @@
 // report's throughput counts time steps only (not output), as LAMMPS's loop time does.
 #pragma once
 
+#include "dem_reference/checkpoint.hpp"
 #include "dem_reference/scene.hpp"
 
 #include <filesystem>
@@ -26,6 +27,9 @@ struct SceneRunOptions {
   unsigned threads = 1;
   std::optional<double> t_end;
   std::optional<std::filesystem::path> restart;
+  // A checkpoint written with a gas restarted in a scene without one (the air removed): dropped,
+  // or refused.
+  GasOnRestart gas_on_restart = GasOnRestart::refuse;
   bool write_snapshots = true;
 };
 
