@@ -123,6 +123,7 @@ void add_dem_commands(CLI::App& app) {
   run->add_flag("--json", args->json, "print one JSON object on stdout");
   run->callback([args, run] { run_verb(*args, run); });
   add_dem_surface_command(*dem);
+  add_dem_circulation_command(*dem);
 
   struct ExportArgs {
     std::string scene, out, state;

@@ -3,6 +3,7 @@
 
 #include "common/error.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -83,10 +84,16 @@ SnapshotParticles read_vtp_snapshot(const std::filesystem::path& vtp) {
     throw InputError(vtp.string() + ": NumberOfPoints '" + points + "' is not a count");
   }
   const std::size_t positions = text.find("<DataArray", text.find("<Points>", piece));
-  const std::size_t radii = text.find("Name=\"radius\"", piece);
-  if (positions == std::string::npos || radii == std::string::npos) throw InputError(vtp.string() + ": no positions or no radii");
+  const std::size_t radii = text.find("Name=\"radius\"", piece), ids = text.find("Name=\"id\"", piece);
+  if (positions == std::string::npos || radii == std::string::npos || ids == std::string::npos) {
+    throw InputError(vtp.string() + ": no positions, radii or ids");
+  }
   const std::vector<double> xyz = numbers_of(text, positions, 3 * n, vtp, "positions");
   SnapshotParticles p;
+  for (double id : numbers_of(text, text.rfind("<DataArray", ids), n, vtp, "ids")) {
+    if (!(id >= 0.0 && id < 9.0e15 && id == std::floor(id))) throw InputError(vtp.string() + ": id " + std::to_string(id) + " is not a particle number");
+    p.id.push_back(static_cast<long long>(id));
+  }
   p.radius = numbers_of(text, text.rfind("<DataArray", radii), n, vtp, "radii");
   p.position.resize(n);
   for (std::size_t i = 0; i < n; ++i) p.position[i] = {xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]};

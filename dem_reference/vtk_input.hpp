@@ -1,6 +1,6 @@
 // Reading back what vtk_output.hpp writes: a run's particle series (particles.pvd: the snapshots'
-// times and files) and one snapshot's positions and radii (ASCII VTK PolyData as nvs writes it;
-// the other arrays are not read). InputError naming the file and what is wrong otherwise.
+// times and files) and one snapshot's ids, positions and radii (ASCII VTK PolyData as nvs writes
+// it; the other arrays are not read). InputError naming the file and what is wrong otherwise.
 #pragma once
 
 #include "dem_reference/vec3.hpp"
@@ -19,6 +19,7 @@ struct SnapshotEntry {
 std::vector<SnapshotEntry> read_pvd(const std::filesystem::path& pvd);
 
 struct SnapshotParticles {
+  std::vector<long long> id;   // the scene's particle numbers
   std::vector<Vec3> position;  // m
   std::vector<double> radius;  // m
 };

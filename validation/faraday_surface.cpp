@@ -14,23 +14,28 @@ namespace {
 constexpr double farthest_turns = 0.125;
 }  // namespace
 
-std::vector<CycleSurface> surface_by_cycle(const std::vector<dem::SnapshotEntry>& snapshots, const SurfaceOptions& o) {
-  if (!(o.frequency > 0.0)) throw InputError("bed surface: the drive frequency " + std::to_string(o.frequency) + " Hz must be positive");
+std::vector<CycleSnapshot> pressed_snapshots(const std::vector<dem::SnapshotEntry>& snapshots, double frequency, double phase) {
+  if (!(frequency > 0.0)) throw InputError("bed surface: the drive frequency " + std::to_string(frequency) + " Hz must be positive");
   constexpr double pressed = 1.5 * std::numbers::pi;
-  const double omega = 2.0 * std::numbers::pi * o.frequency;
-  // Per cycle, the snapshot nearest its pressed instant.
+  const double omega = 2.0 * std::numbers::pi * frequency;
   std::map<long long, std::pair<double, const dem::SnapshotEntry*>> nearest;
   for (const auto& s : snapshots) {
-    const double turns = (omega * s.time + o.phase - pressed) / (2.0 * std::numbers::pi);
+    const double turns = (omega * s.time + phase - pressed) / (2.0 * std::numbers::pi);
     const auto cycle = std::llround(turns);
     const double off = std::abs(turns - static_cast<double>(cycle));
     if (off > farthest_turns) continue;
     auto [it, fresh] = nearest.try_emplace(cycle, off, &s);
     if (!fresh && off < it->second.first) it->second = {off, &s};
   }
+  std::vector<CycleSnapshot> out;
+  for (const auto& [cycle, pick] : nearest) out.push_back({cycle, pick.second});
+  return out;
+}
+
+std::vector<CycleSurface> surface_by_cycle(const std::vector<dem::SnapshotEntry>& snapshots, const SurfaceOptions& o) {
   std::vector<CycleSurface> out;
-  for (const auto& [cycle, pick] : nearest) {
-    const dem::SnapshotParticles p = dem::read_vtp_snapshot(pick.second->file);
+  for (const auto& [cycle, snapshot] : pressed_snapshots(snapshots, o.frequency, o.phase)) {
+    const dem::SnapshotParticles p = dem::read_vtp_snapshot(snapshot->file);
     std::vector<double> x(p.position.size()), z(p.position.size());
     for (std::size_t i = 0; i < x.size(); ++i) {
       x[i] = p.position[i].x;
@@ -38,7 +43,7 @@ std::vector<CycleSurface> surface_by_cycle(const std::vector<dem::SnapshotEntry>
     }
     CycleSurface c;
     c.cycle = cycle;
-    c.time = pick.second->time;
+    c.time = snapshot->time;
     c.top = surface_heights(x.size(), x.data(), z.data(), p.radius.data(), o.x_min, o.x_max, o.column_width);
     c.surface = find_heaps(c.top, o.x_min, o.column_width, o.criteria);
     out.push_back(std::move(c));

@@ -32,6 +32,14 @@ struct CycleSurface {
   BedSurface surface;
 };
 
+// Per cycle of the drive, in cycle order, the snapshot nearest its pressed instant, if one lies
+// within an eighth of a period of it.
+struct CycleSnapshot {
+  long long cycle = 0;
+  const dem::SnapshotEntry* snapshot = nullptr;
+};
+std::vector<CycleSnapshot> pressed_snapshots(const std::vector<dem::SnapshotEntry>& snapshots, double frequency, double phase);
+
 std::vector<CycleSurface> surface_by_cycle(const std::vector<dem::SnapshotEntry>& snapshots, const SurfaceOptions& options);
 
 struct TrackedPeak {
