@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -35,6 +36,22 @@ void add_energy_row(CsvText& csv, const Simulation& sim) {
       << e.boundary_work << e.balance() << sim.state().last_max_overlap_fraction << sim.state().contacts << e.removed
       << static_cast<long long>(sim.particles().size()) << e.gas_work;
   csv.end_row();
+}
+
+// The data rows of an earlier energies.csv written before time `before`, if it has the columns
+// `header` names (its first line); empty if there is none.
+std::string energy_rows_before(const std::filesystem::path& file, const std::string& header, double before) {
+  std::ifstream in(file);
+  std::string line, rows;
+  if (!in || !std::getline(in, line) || line + "\n" != header) return rows;
+  while (std::getline(in, line)) {
+    const std::string time = line.substr(0, line.find(','));
+    char* end = nullptr;
+    const double t = std::strtod(time.c_str(), &end);
+    if (end == time.c_str() || !(t < before)) break;
+    rows += line + "\n";
+  }
+  return rows;
 }
 
 }  // namespace
@@ -71,11 +88,24 @@ SceneRunReport run_scene(const Scene& scene, const SceneRunOptions& options) {
     }
   }
   if (options.write_snapshots) ensure_directory(options.out / "snapshots", "--out");
-  PvdCollection pvd(options.out / "particles.pvd");
-  PvdCollection gas_pvd(options.out / "gas.pvd");
+  std::error_code own_folder_error;
+  const bool continues_own_folder =
+      options.restart && std::filesystem::equivalent(options.restart->parent_path().empty() ? "." : options.restart->parent_path(), options.out,
+                                                     own_folder_error);
+  const double t_start = sim->time();
+  PvdCollection pvd = continues_own_folder ? PvdCollection::continuing(options.out / "particles.pvd", t_start)
+                                           : PvdCollection(options.out / "particles.pvd");
+  PvdCollection gas_pvd = continues_own_folder ? PvdCollection::continuing(options.out / "gas.pvd", t_start)
+                                               : PvdCollection(options.out / "gas.pvd");
   const auto* gas = dynamic_cast<const coupling::GasCoupling*>(sim->force_field());
   CsvText energies({"time", "kinetic_translational", "kinetic_rotational", "potential", "stored", "dissipated",
                     "boundary_work", "balance", "max_overlap_fraction", "contacts", "removed", "particles", "gas_work"});
+  const std::string energy_header = energies.text();
+  const std::string earlier_energy_rows =
+      continues_own_folder ? energy_rows_before(options.out / "energies.csv", energy_header, t_start) : std::string();
+  auto write_energies = [&] {
+    write_file_atomically(options.out / "energies.csv", energy_header + earlier_energy_rows + energies.text().substr(energy_header.size()));
+  };
   CsvText pattern({"time", "near_nodal_lines", "near_antinodes"});
   auto pattern_row = [&] {
     if (!sim->plate()) return;
@@ -119,9 +149,9 @@ SceneRunReport run_scene(const Scene& scene, const SceneRunOptions& options) {
     }
     if (step % snapshot_every == 0 || step == last_step) snapshot();
     if (step % checkpoint_every == 0 || step == last_step) write_checkpoint(options.out / "checkpoint.bin", *sim);
-    write_file_atomically(options.out / "energies.csv", energies.text());
+    write_energies();
   }
-  write_file_atomically(options.out / "energies.csv", energies.text());
+  write_energies();
   if (sim->plate()) {
     write_file_atomically(options.out / "plate_pattern.csv", pattern.text());
     CsvText positions({"x", "y"});

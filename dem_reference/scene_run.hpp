@@ -10,7 +10,9 @@
 //   DIR/plate_pattern.csv, DIR/plate_positions.csv  with a flexible plate: the shares of beads near
 //                      its nodal lines and anti-nodes at each energy row (plate_pattern.hpp), and the
 //                      final positions
-// A restart continues from the checkpoint's time; the run stops at t_end (or the scene's). The
+// A restart continues from the checkpoint's time; the run stops at t_end (or the scene's). A
+// restart from DIR/checkpoint.bin into DIR itself (a long run in pieces) keeps the snapshots and
+// the energy rows DIR holds from before the checkpoint's time, so the folder reads as one run. The
 // report's throughput counts time steps only (not output), as LAMMPS's loop time does.
 #pragma once
 

@@ -1,3 +1,4 @@
+#include "dem_reference/vtk_input.hpp"
 #include "dem_reference/vtk_output.hpp"
 
 #include "common/atomic_file.hpp"
@@ -40,6 +41,15 @@ void write_vtp_snapshot(const std::filesystem::path& path, const Particles& p) {
   for (std::size_t k = 0; k < p.size(); ++k) out << k + 1 << '\n';
   out << "</DataArray>\n</Verts>\n</Piece>\n</PolyData>\n</VTKFile>\n";
   write_file_atomically(path, out.str());
+}
+
+PvdCollection PvdCollection::continuing(const std::filesystem::path& path, double before) {
+  PvdCollection c(path);
+  if (!std::filesystem::exists(path)) return c;
+  for (const auto& e : read_pvd(path)) {
+    if (e.time < before) c.entries_.emplace_back(e.time, e.file.lexically_relative(path.parent_path()).generic_string());
+  }
+  return c;
 }
 
 void PvdCollection::add(double time, const std::string& file) {

@@ -18,6 +18,9 @@ void write_vtp_snapshot(const std::filesystem::path& path, const Particles& part
 class PvdCollection {
  public:
   explicit PvdCollection(std::filesystem::path path) : path_(std::move(path)) {}
+  // A collection that goes on from the one already at `path` (a run continued in its own folder):
+  // its snapshots before time `before` are kept, the rest are dropped.
+  static PvdCollection continuing(const std::filesystem::path& path, double before);
   // Records a snapshot (file name relative to the collection's folder) and rewrites the collection.
   void add(double time, const std::string& file);
 

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -74,6 +75,33 @@ TEST_CASE("dem run: JSON contract, outputs, restart bit for bit, same result on 
   // Three threads on five blocks: blocks receiving forces from two earlier threads' runs.
   REQUIRE(box.nvs("dem run " + quoted(scene) + " --out " + quoted(box.dir / "three") + " --threads 3").status == 0);
   CHECK(read_text(box.dir / "three" / "checkpoint.bin") == read_text(box.dir / "full" / "checkpoint.bin"));
+}
+
+TEST_CASE("dem run: a run continued in its own folder reads as one run (snapshots, energies, checkpoint)", "[dem][cli]") {
+  Sandbox box;
+  std::string often = shaken_box;
+  often.replace(often.find("checkpoint_every = 0.002"), 24, "checkpoint_every = 0.002\nsnapshot_every = 0.001\nenergy_every = 0.0005");
+  const auto scene = box.write("box.toml", often);
+  REQUIRE(box.nvs("dem run " + quoted(scene) + " --out " + quoted(box.dir / "full")).status == 0);
+  REQUIRE(box.nvs("dem run " + quoted(scene) + " --out " + quoted(box.dir / "pieces") + " --t-end 0.002").status == 0);
+  const auto second = box.nvs("dem run " + quoted(scene) + " --out " + quoted(box.dir / "pieces") + " --restart " +
+                              quoted(box.dir / "pieces" / "checkpoint.bin"));
+  INFO(second.err);
+  REQUIRE(second.status == 0);
+  for (const char* file : {"particles.pvd", "checkpoint.bin", "snapshots/particles_000000000.vtp"}) {
+    INFO(file);
+    CHECK(read_text(box.dir / "pieces" / file) == read_text(box.dir / "full" / file));
+  }
+  // The energy rows are the whole run's, and one more at the joint (each piece writes its ends).
+  auto rows = csv_rows(read_text(box.dir / "pieces" / "energies.csv"));
+  const auto at_joint = std::find_if(rows.begin() + 1, rows.end(), [](const auto& r) { return std::abs(std::stod(r[0]) - 0.002) < 1e-6; });
+  REQUIRE(at_joint != rows.end());
+  rows.erase(at_joint);
+  CHECK(rows == csv_rows(read_text(box.dir / "full" / "energies.csv")));
+  // Continued elsewhere, the new folder holds only its own part.
+  REQUIRE(box.nvs("dem run " + quoted(scene) + " --out " + quoted(box.dir / "elsewhere") + " --restart " +
+                  quoted(box.dir / "pieces" / "checkpoint.bin") + " --t-end 0.004").status == 0);
+  CHECK(read_text(box.dir / "elsewhere" / "particles.pvd").find("particles_000000000.vtp") == std::string::npos);
 }
 
 TEST_CASE("dem export-lammps: a deck with the scene's contact law, walls and particles", "[dem][cli]") {
