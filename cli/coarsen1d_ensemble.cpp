@@ -6,6 +6,7 @@
 #include "coarsen1d/ensemble_statistics.hpp"
 #include "common/atomic_file.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <memory>
 #include <sstream>
@@ -44,21 +45,43 @@ void add_ensemble_commands(CLI::App& group) {
     unsigned threads = 0;
     std::string shard = "0/1";
     std::string fit_range = "3:50";
-    std::string out;
+    std::string out, resume;
     bool json = false;
   };
   auto o = std::make_shared<Options>();
   auto* verb = group.add_subcommand("ensemble", "tau_N statistics over many realisations");
-  verb->add_option("--runs", o->runs, "number of realisations")->required();
-  verb->add_option("--heaps", o->heaps, "initial number of heaps N0")->required();
-  verb->add_option("--seed", o->seed, "seed; realisation k uses stream (seed, k)")->required();
+  verb->add_option("--runs", o->runs, "number of realisations (required unless --resume)");
+  verb->add_option("--heaps", o->heaps, "initial number of heaps N0 (required unless --resume)");
+  verb->add_option("--seed", o->seed, "seed; realisation k uses stream (seed, k) (required unless --resume)");
   add_model_options(verb, o->model, false);
   verb->add_option("--threads", o->threads, "worker threads (default: all cores); results do not depend on it");
   verb->add_option("--shard", o->shard, "I/K: compute only realisations I, I+K, I+2K, ...")->capture_default_str();
   verb->add_option("--fit-range", o->fit_range, "NMIN:NMAX of the power-law fit")->capture_default_str();
-  verb->add_option("--out", o->out, "output folder")->required();
+  verb->add_option("--out", o->out, "output folder (required unless --resume); finished batches go to OUT/partial/ as the run goes");
+  verb->add_option("--resume", o->resume, "continue the interrupted ensemble in this folder (its experiment is read from it)");
   verb->add_flag("--json", o->json, "print summary.json on stdout");
-  verb->callback([o] {
+  verb->callback([o, verb] {
+    if (!o->resume.empty()) {
+      // The experiment is the journal's: only how to run it may be given again.
+      for (const CLI::Option* option : verb->get_options()) {
+        const std::string name = option->get_name();
+        if (option->count() > 0 && name != "--resume" && name != "--threads" && name != "--json" && name != "--help") {
+          throw InputError(name + ": not with --resume (the experiment is read from " + o->resume + "/partial/journal.json)");
+        }
+      }
+      BatchJournal journal = BatchJournal::resume(o->resume);
+      EnsembleSpec spec = ensemble_spec(journal.experiment(), o->resume + "/partial/journal.json");
+      spec.threads = o->threads;
+      const EnsembleData data = run_ensemble(spec, &journal);
+      write_ensemble_raw(data, o->resume);
+      const nlohmann::json summary = write_ensemble_statistics(data, o->resume, tolerance_basis(spec.run));
+      journal.remove();
+      report(o->json, summary, summary_text(summary));
+      return;
+    }
+    for (const char* name : {"--runs", "--heaps", "--seed", "--out"}) {
+      if (verb->count(name) == 0) throw InputError(std::string(name) + " is required (or --resume DIR)");
+    }
     EnsembleSpec spec;
     if (o->runs < 1) throw InputError("--runs = " + std::to_string(o->runs) + ": need at least 1 run");
     if (o->heaps < 1) throw InputError("--heaps = " + std::to_string(o->heaps) + ": need at least 1 heap");
@@ -80,10 +103,12 @@ void add_ensemble_commands(CLI::App& group) {
     spec.fit_min = fit_min;
     spec.fit_max = fit_max;
     ensure_directory(o->out, "--out");
-    const EnsembleData data = run_ensemble(spec);
+    const auto slots = static_cast<std::size_t>(std::max(0, (spec.runs - spec.shard_index + spec.shard_count - 1) / spec.shard_count));
+    BatchJournal journal = BatchJournal::start(o->out, ensemble_description(spec), slots);
+    const EnsembleData data = run_ensemble(spec, &journal);
     write_ensemble_raw(data, o->out);
-    const nlohmann::json summary =
-        write_ensemble_statistics(data, o->out, tolerance_basis(spec.run));
+    const nlohmann::json summary = write_ensemble_statistics(data, o->out, tolerance_basis(spec.run));
+    journal.remove();
     report(o->json, summary, summary_text(summary));
   });
 

@@ -13,6 +13,7 @@
 #include "common/figures.hpp"
 #include "common/number_format.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -190,19 +191,35 @@ std::string summary_text(const nlohmann::json& summary) {
   return text.str();
 }
 
+// An ensemble's raw records, statistics and figures into `dir`, and with shard 0 the top views of
+// its realisation 0 (as thesis Fig. 4.12 e-h); returns the summary.
+nlohmann::json write_ensemble_outputs(const EnsembleData& data, const std::filesystem::path& dir) {
+  write_ensemble_raw(data, dir);
+  const nlohmann::json summary = write_ensemble_statistics(data, dir);
+  const EnsembleSpec& spec = data.spec;
+  if (spec.shard_index == 0) {
+    try {
+      write_snapshots(initial_cones(spec.heaps, spec.layout, spec.seed, 0, spec.model), spec.model, spec.run, dir);
+    } catch (const SolverError& e) {
+      std::cerr << "warning: no snapshots of realisation 0: " << e.what() << "\n";
+    }
+  }
+  return summary;
+}
+
 void add_ensemble(CLI::App& group) {
   struct Options {
     ModelOptions model;
     EnsembleSpec spec;
     long long seed = -1;
-    std::string layout = "grid", shard = "0/1", fit_range = "3:49", out, heights = "index-reduced";
+    std::string layout = "grid", shard = "0/1", fit_range = "3:49", out, heights = "index-reduced", resume;
     bool json = false;
   };
   auto o = std::make_shared<Options>();
   auto* verb = group.add_subcommand("ensemble", "tau_N statistics over many realisations (thesis Fig. 4.13)");
-  verb->add_option("--runs", o->spec.runs, "realisations R")->required();
-  verb->add_option("--heaps", o->spec.heaps, "initial heaps N0")->required();
-  verb->add_option("--seed", o->seed, "seed; realisation k draws from its own stream of it")->required();
+  verb->add_option("--runs", o->spec.runs, "realisations R (required unless --resume)");
+  verb->add_option("--heaps", o->spec.heaps, "initial heaps N0 (required unless --resume)");
+  verb->add_option("--seed", o->seed, "seed; realisation k draws from its own stream of it (required unless --resume)");
   verb->add_option("--layout", o->layout, "grid (perturbed, N0 a square) or random")->capture_default_str();
   verb->add_option("--threads", o->spec.threads, "worker threads (0: all); results do not depend on it");
   verb->add_option("--shard", o->shard, "I/K: compute only realisations I, I+K, I+2K, ...")->capture_default_str();
@@ -211,9 +228,30 @@ void add_ensemble(CLI::App& group) {
   verb->add_option("--heights", o->heights, "index-reduced (heights in the ODE) or newton (solved per right-hand side)")
       ->capture_default_str();
   add_model_options(verb, o->model);
-  verb->add_option("--out", o->out, "output folder")->required();
+  verb->add_option("--out", o->out, "output folder (required unless --resume); finished batches go to OUT/partial/ as the run goes");
+  verb->add_option("--resume", o->resume, "continue the interrupted ensemble in this folder (its experiment is read from it)");
   verb->add_flag("--json", o->json, "print summary.json on stdout");
-  verb->callback([o] {
+  verb->callback([o, verb] {
+    if (!o->resume.empty()) {
+      // The experiment is the journal's: only how to run it may be given again.
+      for (const CLI::Option* option : verb->get_options()) {
+        const std::string name = option->get_name();
+        if (option->count() > 0 && name != "--resume" && name != "--threads" && name != "--json" && name != "--help") {
+          throw InputError(name + ": not with --resume (the experiment is read from " + o->resume + "/partial/journal.json)");
+        }
+      }
+      BatchJournal journal = BatchJournal::resume(o->resume);
+      EnsembleSpec spec = ensemble_spec(journal.experiment(), std::filesystem::path(o->resume) / "partial" / "journal.json");
+      spec.threads = o->spec.threads;
+      const EnsembleData data = run_ensemble(spec, &journal);
+      const nlohmann::json summary = write_ensemble_outputs(data, o->resume);
+      journal.remove();
+      report(o->json, summary, summary_text(summary));
+      return;
+    }
+    for (const char* name : {"--runs", "--heaps", "--seed", "--out"}) {
+      if (verb->count(name) == 0) throw InputError(std::string(name) + " is required (or --resume DIR)");
+    }
     EnsembleSpec spec = o->spec;
     spec.model = model_from(o->model);
     if (spec.runs < 1) throw InputError("--runs = " + std::to_string(spec.runs) + ": need at least 1");
@@ -229,17 +267,11 @@ void add_ensemble(CLI::App& group) {
     }
     initial_cones(spec.heaps, spec.layout, spec.seed, 0, spec.model);  // checks N0 before the long run
     ensure_directory(o->out, "--out");
-    const EnsembleData data = run_ensemble(spec);
-    write_ensemble_raw(data, o->out);
-    const nlohmann::json summary = write_ensemble_statistics(data, o->out);
-    if (spec.shard_index == 0) {
-      // Realisation 0 belongs to shard 0: its top views, as thesis Fig. 4.12 e-h.
-      try {
-        write_snapshots(initial_cones(spec.heaps, spec.layout, spec.seed, 0, spec.model), spec.model, spec.run, o->out);
-      } catch (const SolverError& e) {
-        std::cerr << "warning: no snapshots of realisation 0: " << e.what() << "\n";
-      }
-    }
+    const auto slots = static_cast<std::size_t>(std::max(0, (spec.runs - spec.shard_index + spec.shard_count - 1) / spec.shard_count));
+    BatchJournal journal = BatchJournal::start(o->out, ensemble_description(spec), slots);
+    const EnsembleData data = run_ensemble(spec, &journal);
+    const nlohmann::json summary = write_ensemble_outputs(data, o->out);
+    journal.remove();
     report(o->json, summary, summary_text(summary));
   });
 }

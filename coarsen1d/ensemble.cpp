@@ -12,6 +12,8 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <memory>
+#include <mutex>
 #include <set>
 #include <sstream>
 
@@ -77,7 +79,7 @@ EnsembleSpec spec_from_json(const nlohmann::json& j, const std::string& source) 
 
 }  // namespace
 
-EnsembleData run_ensemble(const EnsembleSpec& spec) {
+EnsembleData run_ensemble(const EnsembleSpec& spec, BatchJournal* journal) {
   const auto start = std::chrono::steady_clock::now();
   EnsembleData data;
   data.spec = spec;
@@ -87,14 +89,49 @@ EnsembleData run_ensemble(const EnsembleSpec& spec) {
     indices.push_back(k);
   }
   data.records.resize(indices.size());
-  const unsigned workers = resolve_thread_count(spec.threads);
   const std::size_t levels = static_cast<std::size_t>(spec.initial.heaps) + 1;
+  data.slope_counts.assign(levels, {});
+  auto add_counts = [&](const SlopeCounts& counts) {
+    for (std::size_t n = 0; n < levels; ++n) {
+      for (std::size_t b = 0; b <= slope_bins; ++b) data.slope_counts[n][b] += counts[n][b];
+    }
+  };
+  // The slots still to run; a journal's finished batches are read back instead.
+  std::vector<std::size_t> to_run;
+  std::vector<SlopeCounts> batch_counts;
+  std::vector<std::unique_ptr<std::mutex>> batch_locks;
+  if (journal) {
+    batch_counts.assign(journal->batches(), SlopeCounts());
+    for (std::size_t b = 0; b < journal->batches(); ++b) {
+      batch_locks.push_back(std::make_unique<std::mutex>());
+      if (!journal->done(b)) {
+        batch_counts[b].assign(levels, {});
+        for (std::size_t slot = journal->first_slot(b); slot < journal->end_slot(b); ++slot) to_run.push_back(slot);
+        continue;
+      }
+      EnsembleData batch = read_ensemble_raw(journal->folder(b));
+      if (ensemble_description(batch.spec) != ensemble_description(spec) || batch.records.size() != journal->end_slot(b) - journal->first_slot(b)) {
+        throw InputError(journal->folder(b).string() + ": not a batch of this ensemble");
+      }
+      for (std::size_t slot = journal->first_slot(b); slot < journal->end_slot(b); ++slot) {
+        data.records[slot] = std::move(batch.records[slot - journal->first_slot(b)]);
+      }
+      add_counts(batch.slope_counts);
+    }
+  } else {
+    for (std::size_t slot = 0; slot < indices.size(); ++slot) to_run.push_back(slot);
+  }
+  const unsigned workers = resolve_thread_count(spec.threads);
   std::vector<SlopeCounts> worker_counts(workers, SlopeCounts(levels));
-  Progress progress("coarsen1d ensemble", indices.size());
-  parallel_for(indices.size(), workers, [&](std::size_t slot, unsigned worker) {
+  std::mutex total_lock;
+  Progress progress("coarsen1d ensemble", to_run.size());
+  parallel_for(to_run.size(), workers, [&](std::size_t job, unsigned worker) {
+    const std::size_t slot = to_run[job];
     const std::uint64_t k = indices[slot];
     const Landscape initial = realisation_landscape(spec.initial, spec.params.boundary, spec.seed, k);
-    auto& counts = worker_counts[worker];
+    SlopeCounts own;
+    if (journal) own.assign(levels, {});
+    auto& counts = journal ? own : worker_counts[worker];
     count_slopes(initial, spec.initial.length, counts[initial.size()]);
     RealisationRecord record;
     record.index = k;
@@ -106,16 +143,36 @@ EnsembleData run_ensemble(const EnsembleSpec& spec) {
     simulate(initial, spec.params, spec.run, {}, on_event);
     data.records[slot] = std::move(record);
     progress.advance();
-  });
-  data.slope_counts.assign(levels, {});
-  for (const auto& counts : worker_counts) {
-    for (std::size_t n = 0; n < levels; ++n) {
-      for (std::size_t b = 0; b <= slope_bins; ++b) data.slope_counts[n][b] += counts[n][b];
+    if (!journal) return;
+    const std::size_t b = journal->batch_of(slot);
+    {
+      const std::lock_guard<std::mutex> hold(*batch_locks[b]);
+      for (std::size_t n = 0; n < levels; ++n) {
+        for (std::size_t bin = 0; bin <= slope_bins; ++bin) batch_counts[b][n][bin] += own[n][bin];
+      }
     }
-  }
+    if (!journal->finish_slot(slot)) return;
+    EnsembleData batch;
+    batch.spec = spec;
+    batch.records.assign(data.records.begin() + static_cast<std::ptrdiff_t>(journal->first_slot(b)),
+                         data.records.begin() + static_cast<std::ptrdiff_t>(journal->end_slot(b)));
+    batch.slope_counts = std::move(batch_counts[b]);
+    journal->write_batch(b, [&](const std::filesystem::path& folder) { write_ensemble_raw(batch, folder); });
+    const std::lock_guard<std::mutex> hold(total_lock);
+    add_counts(batch.slope_counts);
+  });
+  for (const auto& counts : worker_counts) add_counts(counts);
   data.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return data;
 }
+
+nlohmann::json ensemble_description(const EnsembleSpec& spec) {
+  nlohmann::json description = spec_json(spec);
+  description["shard"] = {spec.shard_index, spec.shard_count};
+  return description;
+}
+
+EnsembleSpec ensemble_spec(const nlohmann::json& description, const std::string& source) { return spec_from_json(description, source); }
 
 void write_ensemble_raw(const EnsembleData& data, const std::filesystem::path& dir) {
   const int heaps = data.spec.initial.heaps;
@@ -137,8 +194,7 @@ void write_ensemble_raw(const EnsembleData& data, const std::filesystem::path& d
     }
   }
   write_file_atomically(dir / "slope_counts.csv", counts.text());
-  nlohmann::json description = spec_json(data.spec);
-  description["shard"] = {data.spec.shard_index, data.spec.shard_count};
+  nlohmann::json description = ensemble_description(data.spec);
   description["wall_time_s"] = data.wall_time_s;
   write_json_atomically(dir / "ensemble.json", description);
 }

@@ -51,7 +51,7 @@ EnsembleSpec spec_from_json(const nlohmann::json& j, const std::filesystem::path
 
 }  // namespace
 
-EnsembleData run_ensemble(const EnsembleSpec& spec) {
+EnsembleData run_ensemble(const EnsembleSpec& spec, BatchJournal* journal) {
   const auto start = std::chrono::steady_clock::now();
   EnsembleData data;
   data.spec = spec;
@@ -59,22 +59,52 @@ EnsembleData run_ensemble(const EnsembleSpec& spec) {
        k += static_cast<std::uint64_t>(spec.shard_count)) {
     data.records.push_back({k, {}, 0, 0, ""});
   }
-  parallel_for(data.records.size(), resolve_thread_count(spec.threads), [&](std::size_t i, unsigned) {
-    RealisationRecord& record = data.records[i];
+  // The slots still to run; a journal's finished batches are read back instead.
+  std::vector<std::size_t> to_run;
+  for (std::size_t b = 0; journal && b < journal->batches(); ++b) {
+    if (!journal->done(b)) {
+      for (std::size_t slot = journal->first_slot(b); slot < journal->end_slot(b); ++slot) to_run.push_back(slot);
+      continue;
+    }
+    EnsembleData batch = read_ensemble_raw(journal->folder(b));
+    if (ensemble_description(batch.spec) != ensemble_description(spec) || batch.records.size() != journal->end_slot(b) - journal->first_slot(b)) {
+      throw InputError(journal->folder(b).string() + ": not a batch of this ensemble");
+    }
+    for (std::size_t slot = journal->first_slot(b); slot < journal->end_slot(b); ++slot) {
+      data.records[slot] = std::move(batch.records[slot - journal->first_slot(b)]);
+    }
+  }
+  if (!journal) {
+    for (std::size_t slot = 0; slot < data.records.size(); ++slot) to_run.push_back(slot);
+  }
+  parallel_for(to_run.size(), resolve_thread_count(spec.threads), [&](std::size_t job, unsigned) {
+    const std::size_t slot = to_run[job];
+    RealisationRecord& record = data.records[slot];
     const auto cones = initial_cones(spec.heaps, spec.layout, spec.seed, record.index, spec.model);
-    RunResult result;
     try {
-      result = simulate_cones(cones, spec.model, spec.run);
+      const RunResult result = simulate_cones(cones, spec.model, spec.run);
+      for (const auto& e : result.events) record.merge_times.push_back(e.time);
+      record.final_heaps = static_cast<int>(result.final_heaps.size());
+      record.squeeze_merges = result.squeeze_merges;
     } catch (const SolverError& e) {
       record.failure = e.what();
-      return;
     }
-    for (const auto& e : result.events) record.merge_times.push_back(e.time);
-    record.final_heaps = static_cast<int>(result.final_heaps.size());
-    record.squeeze_merges = result.squeeze_merges;
+    if (!journal || !journal->finish_slot(slot)) return;
+    const std::size_t b = journal->batch_of(slot);
+    EnsembleData batch;
+    batch.spec = spec;
+    batch.records.assign(data.records.begin() + static_cast<std::ptrdiff_t>(journal->first_slot(b)),
+                         data.records.begin() + static_cast<std::ptrdiff_t>(journal->end_slot(b)));
+    journal->write_batch(b, [&](const std::filesystem::path& folder) { write_ensemble_raw(batch, folder); });
   });
   data.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return data;
+}
+
+nlohmann::json ensemble_description(const EnsembleSpec& spec) { return spec_json(spec); }
+
+EnsembleSpec ensemble_spec(const nlohmann::json& description, const std::filesystem::path& source) {
+  return spec_from_json(description, source);
 }
 
 void write_ensemble_raw(const EnsembleData& data, const std::filesystem::path& dir) {

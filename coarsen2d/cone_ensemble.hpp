@@ -7,6 +7,7 @@
 
 #include "coarsen2d/cone_dynamics.hpp"
 #include "coarsen2d/initial_cones.hpp"
+#include "common/batch_journal.hpp"
 
 #include <cstdint>
 #include <filesystem>
@@ -43,8 +44,14 @@ struct EnsembleData {
   double wall_time_s = 0.0;                // compute time (summed over shards after combine)
 };
 
-// Runs the shard's realisations over threads; results do not depend on the thread count.
-EnsembleData run_ensemble(const EnsembleSpec& spec);
+// Runs the shard's realisations over threads; results do not depend on the thread count. With a
+// journal each finished batch is written as raw records into its folder, and the batches it
+// already holds are read instead of run (a resumed run): the result is the same either way.
+EnsembleData run_ensemble(const EnsembleSpec& spec, BatchJournal* journal = nullptr);
+
+// The experiment as ensemble.json records it (with its shard), and back.
+nlohmann::json ensemble_description(const EnsembleSpec& spec);
+EnsembleSpec ensemble_spec(const nlohmann::json& description, const std::filesystem::path& source);
 
 // Raw records into dir; and back (InputError naming the file and line on malformed input).
 void write_ensemble_raw(const EnsembleData& data, const std::filesystem::path& dir);
