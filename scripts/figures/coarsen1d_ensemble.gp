@@ -269,9 +269,12 @@ f_sh = dir . "/slope_histograms.csv"
 if (ndata(f_sh) == 0) {
     print skipmsg(f_sh)
 } else {
-    # cells: x from bin_lo to bin_hi, y from N - 1/2 to N + 1/2 (consecutive N tile the log axis)
+    # cells: x from bin_lo to bin_hi, y from N - 1/2 to N + 1/2 (consecutive N tile the log axis);
+    # above N = 200 every shstep(N)-th N only, its cell that many rows high (about 230 rows a
+    # decade: a figure of N0 = 10^4 then draws 30,000 cells, not 490,000)
+    shstep(n) = (n < 200 ? 1 : int(n / 100))
     set table $SH separator comma
-    plot f_sh every ::1 using 1:2:3:5 with table if ($1 > 0 && $3 > $2 && $5 == $5)
+    plot f_sh every ::1 using 1:2:3:5 with table if ($1 > 0 && $3 > $2 && $5 == $5 && int($1) % shstep($1) == 0)
     unset table
     if (|$SH| == 0) {
         print "coarsen1d_ensemble.gp: slope_histograms.csv has no usable row, figure skipped"
@@ -315,7 +318,7 @@ if (ndata(f_sh) == 0) {
             set border front
             set key off
             # each cell overlaps its neighbours by 6 % so that anti-aliasing leaves no seams
-            plot $SH using (($2 + $3) / 2):1:($2 - 0.06 * ($3 - $2)):($3 + 0.06 * ($3 - $2)):($1 - 0.56):($1 + 0.56):4 \
+            plot $SH using (($2 + $3) / 2):1:($2 - 0.06 * ($3 - $2)):($3 + 0.06 * ($3 - $2)):($1 - 0.56 * shstep($1)):($1 + 0.56 * shstep($1)):4 \
                  with boxxyerror fs solid 1.0 noborder fc palette notitle
             unset output
         }
