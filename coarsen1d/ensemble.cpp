@@ -2,6 +2,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/csv_table.hpp"
+#include "common/ensemble_shards.hpp"
 #include "common/error.hpp"
 #include "common/number_format.hpp"
 #include "common/progress.hpp"
@@ -14,7 +15,6 @@
 #include <fstream>
 #include <memory>
 #include <mutex>
-#include <set>
 #include <sstream>
 
 namespace nvs::coarsen1d {
@@ -83,11 +83,7 @@ EnsembleData run_ensemble(const EnsembleSpec& spec, BatchJournal* journal) {
   const auto start = std::chrono::steady_clock::now();
   EnsembleData data;
   data.spec = spec;
-  std::vector<std::uint64_t> indices;
-  for (auto k = static_cast<std::uint64_t>(spec.shard_index); k < static_cast<std::uint64_t>(spec.runs);
-       k += static_cast<std::uint64_t>(spec.shard_count)) {
-    indices.push_back(k);
-  }
+  const std::vector<std::uint64_t> indices = shard_realisations(spec.runs, spec.shard_index, spec.shard_count);
   data.records.resize(indices.size());
   const std::size_t levels = static_cast<std::size_t>(spec.initial.heaps) + 1;
   data.slope_counts.assign(levels, {});
@@ -261,28 +257,14 @@ EnsembleData read_ensemble_raw(const std::filesystem::path& dir) {
 }
 
 EnsembleData combine_shards(const std::vector<std::filesystem::path>& dirs) {
-  if (dirs.empty()) throw InputError("combine: no shard folders given");
   EnsembleData combined;
-  std::set<int> shards_seen;
-  nlohmann::json reference;
+  ShardCheck check;
   for (const auto& dir : dirs) {
     EnsembleData shard = read_ensemble_raw(dir);
-    nlohmann::json description = spec_json(shard.spec);
-    if (reference.is_null()) {
-      reference = description;
+    check.add(dir, ensemble_description(shard.spec));
+    if (combined.records.empty() && combined.slope_counts.empty()) {
       combined.spec = shard.spec;
       combined.slope_counts.assign(shard.slope_counts.size(), {});
-    } else if (description != reference) {
-      throw InputError("combine: " + dir.string() + " belongs to a different experiment (" + description.dump() +
-                       " vs " + reference.dump() + ")");
-    }
-    if (shard.spec.shard_count != combined.spec.shard_count) {
-      throw InputError("combine: " + dir.string() + " is shard " + std::to_string(shard.spec.shard_index) + "/" +
-                       std::to_string(shard.spec.shard_count) + ", others are of " +
-                       std::to_string(combined.spec.shard_count));
-    }
-    if (!shards_seen.insert(shard.spec.shard_index).second) {
-      throw InputError("combine: shard " + std::to_string(shard.spec.shard_index) + " given twice (" + dir.string() + ")");
     }
     for (auto& record : shard.records) combined.records.push_back(std::move(record));
     for (std::size_t n = 0; n < shard.slope_counts.size(); ++n) {
@@ -290,10 +272,7 @@ EnsembleData combine_shards(const std::vector<std::filesystem::path>& dirs) {
     }
     combined.wall_time_s += shard.wall_time_s;
   }
-  if (static_cast<int>(shards_seen.size()) != combined.spec.shard_count) {
-    throw InputError("combine: have " + std::to_string(shards_seen.size()) + " of " +
-                     std::to_string(combined.spec.shard_count) + " shards");
-  }
+  check.require_complete();
   std::sort(combined.records.begin(), combined.records.end(),
             [](const RealisationRecord& a, const RealisationRecord& b) { return a.index < b.index; });
   combined.spec.shard_index = 0;

@@ -1,9 +1,11 @@
 #include "coarsen2d/cone_ensemble.hpp"
 
 #include "common/atomic_file.hpp"
+#include "common/ensemble_shards.hpp"
 #include "common/error.hpp"
 #include "common/figures.hpp"
 #include "common/number_format.hpp"
+#include "common/progress.hpp"
 #include "common/tau_statistics.hpp"
 #include "common/thread_pool.hpp"
 
@@ -11,7 +13,6 @@
 #include <charconv>
 #include <chrono>
 #include <fstream>
-#include <set>
 #include <sstream>
 
 namespace nvs::coarsen2d {
@@ -55,10 +56,7 @@ EnsembleData run_ensemble(const EnsembleSpec& spec, BatchJournal* journal) {
   const auto start = std::chrono::steady_clock::now();
   EnsembleData data;
   data.spec = spec;
-  for (auto k = static_cast<std::uint64_t>(spec.shard_index); k < static_cast<std::uint64_t>(spec.runs);
-       k += static_cast<std::uint64_t>(spec.shard_count)) {
-    data.records.push_back({k, {}, 0, 0, ""});
-  }
+  for (std::uint64_t k : shard_realisations(spec.runs, spec.shard_index, spec.shard_count)) data.records.push_back({k, {}, 0, 0, ""});
   // The slots still to run; a journal's finished batches are read back instead.
   std::vector<std::size_t> to_run;
   for (std::size_t b = 0; journal && b < journal->batches(); ++b) {
@@ -77,6 +75,7 @@ EnsembleData run_ensemble(const EnsembleSpec& spec, BatchJournal* journal) {
   if (!journal) {
     for (std::size_t slot = 0; slot < data.records.size(); ++slot) to_run.push_back(slot);
   }
+  Progress progress("coarsen2d ensemble", to_run.size());
   parallel_for(to_run.size(), resolve_thread_count(spec.threads), [&](std::size_t job, unsigned) {
     const std::size_t slot = to_run[job];
     RealisationRecord& record = data.records[slot];
@@ -89,6 +88,7 @@ EnsembleData run_ensemble(const EnsembleSpec& spec, BatchJournal* journal) {
     } catch (const SolverError& e) {
       record.failure = e.what();
     }
+    progress.advance();
     if (!journal || !journal->finish_slot(slot)) return;
     const std::size_t b = journal->batch_of(slot);
     EnsembleData batch;
@@ -171,36 +171,16 @@ EnsembleData read_ensemble_raw(const std::filesystem::path& dir) {
 }
 
 EnsembleData combine_shards(const std::vector<std::filesystem::path>& dirs) {
-  if (dirs.empty()) throw InputError("combine: no shard folders given");
   EnsembleData combined;
-  std::set<int> shards_seen;
+  ShardCheck check;
   for (std::size_t i = 0; i < dirs.size(); ++i) {
     EnsembleData shard = read_ensemble_raw(dirs[i]);
-    nlohmann::json description = spec_json(shard.spec);
-    description.erase("shard");
-    if (i == 0) {
-      combined.spec = shard.spec;
-    } else {
-      nlohmann::json first = spec_json(combined.spec);
-      first.erase("shard");
-      if (first != description) {
-        throw InputError("combine: " + dirs[i].string() + " belongs to another experiment than " + dirs[0].string());
-      }
-      if (shard.spec.shard_count != combined.spec.shard_count) {
-        throw InputError("combine: " + dirs[i].string() + " is of " + std::to_string(shard.spec.shard_count) +
-                         " shards, others of " + std::to_string(combined.spec.shard_count));
-      }
-    }
-    if (!shards_seen.insert(shard.spec.shard_index).second) {
-      throw InputError("combine: shard " + std::to_string(shard.spec.shard_index) + " given twice (" + dirs[i].string() + ")");
-    }
+    check.add(dirs[i], ensemble_description(shard.spec));
+    if (i == 0) combined.spec = shard.spec;
     for (auto& record : shard.records) combined.records.push_back(std::move(record));
     combined.wall_time_s += shard.wall_time_s;
   }
-  if (static_cast<int>(shards_seen.size()) != combined.spec.shard_count) {
-    throw InputError("combine: " + std::to_string(shards_seen.size()) + " of " + std::to_string(combined.spec.shard_count) +
-                     " shards given");
-  }
+  check.require_complete();
   std::sort(combined.records.begin(), combined.records.end(),
             [](const RealisationRecord& a, const RealisationRecord& b) { return a.index < b.index; });
   combined.spec.shard_index = 0;
