@@ -31,6 +31,10 @@ std::string summary_text(const nlohmann::json& summary) {
          << "] over N = " << summary["fit_range"][0] << ".." << summary["fit_range"][1];
   }
   text << " (" << summary["wall_time_s"].get<double>() << " s)\n";
+  if (const auto failed = summary.value("failed_realisations", nlohmann::json::object()); !failed.empty()) {
+    text << "warning: " << failed.size() << " realisation(s) stopped on a solver failure and are left out of every statistic "
+         << "(summary.json: failed_realisations), the first: " << failed.begin().key() << ": " << failed.begin()->get<std::string>() << "\n";
+  }
   return text.str();
 }
 

@@ -117,31 +117,37 @@ EnsembleData run_ensemble(const EnsembleSpec& spec, BatchJournal* journal) {
   } else {
     for (std::size_t slot = 0; slot < indices.size(); ++slot) to_run.push_back(slot);
   }
-  const unsigned workers = resolve_thread_count(spec.threads);
-  std::vector<SlopeCounts> worker_counts(workers, SlopeCounts(levels));
   std::mutex total_lock;
   Progress progress("coarsen1d ensemble", to_run.size());
-  parallel_for(to_run.size(), workers, [&](std::size_t job, unsigned worker) {
+  parallel_for(to_run.size(), resolve_thread_count(spec.threads), [&](std::size_t job, unsigned) {
     const std::size_t slot = to_run[job];
     const std::uint64_t k = indices[slot];
     const Landscape initial = realisation_landscape(spec.initial, spec.params.boundary, spec.seed, k);
-    SlopeCounts own;
-    if (journal) own.assign(levels, {});
-    auto& counts = journal ? own : worker_counts[worker];
-    count_slopes(initial, spec.initial.length, counts[initial.size()]);
+    SlopeCounts own(levels);
+    count_slopes(initial, spec.initial.length, own[initial.size()]);
     RealisationRecord record;
     record.index = k;
     const EventObserver on_event = [&](const MergeEvent& event, const Landscape& after) {
       if (event.kind != EventKind::merge) return;
       record.merge_times.push_back(event.time);
-      count_slopes(after, spec.initial.length, counts[after.size()]);
+      count_slopes(after, spec.initial.length, own[after.size()]);
     };
-    simulate(initial, spec.params, spec.run, {}, on_event);
+    try {
+      simulate(initial, spec.params, spec.run, {}, on_event);
+    } catch (const SolverError& e) {
+      record.failure = e.what();  // its slopes are left out with it
+    }
+    const bool counted = record.failure.empty();
     data.records[slot] = std::move(record);
     progress.advance();
-    if (!journal) return;
+    if (!journal) {
+      if (!counted) return;
+      const std::lock_guard<std::mutex> hold(total_lock);
+      add_counts(own);
+      return;
+    }
     const std::size_t b = journal->batch_of(slot);
-    {
+    if (counted) {
       const std::lock_guard<std::mutex> hold(*batch_locks[b]);
       for (std::size_t n = 0; n < levels; ++n) {
         for (std::size_t bin = 0; bin <= slope_bins; ++bin) batch_counts[b][n][bin] += own[n][bin];
@@ -157,7 +163,6 @@ EnsembleData run_ensemble(const EnsembleSpec& spec, BatchJournal* journal) {
     const std::lock_guard<std::mutex> hold(total_lock);
     add_counts(batch.slope_counts);
   });
-  for (const auto& counts : worker_counts) add_counts(counts);
   data.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return data;
 }
@@ -192,6 +197,11 @@ void write_ensemble_raw(const EnsembleData& data, const std::filesystem::path& d
   write_file_atomically(dir / "slope_counts.csv", counts.text());
   nlohmann::json description = ensemble_description(data.spec);
   description["wall_time_s"] = data.wall_time_s;
+  nlohmann::json failures = nlohmann::json::object();
+  for (const auto& record : data.records) {
+    if (!record.failure.empty()) failures[std::to_string(record.index)] = record.failure;
+  }
+  description["failures"] = failures;
   write_json_atomically(dir / "ensemble.json", description);
 }
 
@@ -208,6 +218,7 @@ EnsembleData read_ensemble_raw(const std::filesystem::path& dir) {
   EnsembleData data;
   data.spec = spec_from_json(description, description_path.string());
   data.wall_time_s = description.value("wall_time_s", 0.0);
+  const nlohmann::json failures = description.value("failures", nlohmann::json::object());
 
   const auto merges_path = dir / "merge_times.csv";
   std::ifstream merges(merges_path);
@@ -240,6 +251,8 @@ EnsembleData read_ensemble_raw(const std::filesystem::path& dir) {
       }
       record.merge_times.push_back(t);
     }
+    const auto failure = failures.find(std::to_string(record.index));
+    if (failure != failures.end() && failure->is_string()) record.failure = failure->get<std::string>();
     data.records.push_back(std::move(record));
   }
   const CsvTable counts = read_numeric_csv(dir / "slope_counts.csv", {"N", "bin", "count"});

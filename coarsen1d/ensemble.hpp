@@ -12,6 +12,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace nvs::coarsen1d {
@@ -39,6 +40,7 @@ using SlopeCounts = std::vector<std::array<std::uint64_t, slope_bins + 1>>;  // 
 struct RealisationRecord {
   std::uint64_t index = 0;
   std::vector<double> merge_times;  // time of the k-th merge (N0 - k + 1 -> N0 - k heaps), in order
+  std::string failure;              // why the solver stopped early (the realisation is then left out of every statistic)
 };
 
 struct EnsembleData {

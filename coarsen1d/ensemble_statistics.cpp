@@ -16,7 +16,14 @@ nlohmann::json write_ensemble_statistics(const EnsembleData& data, const std::fi
   const EnsembleSpec& spec = data.spec;
   MergeTimes merge_times;
   merge_times.reserve(data.records.size());
-  for (const auto& record : data.records) merge_times.push_back(record.merge_times);
+  nlohmann::json failed = nlohmann::json::object();
+  for (const auto& record : data.records) {
+    if (record.failure.empty()) {
+      merge_times.push_back(record.merge_times);
+    } else {
+      failed[std::to_string(record.index)] = record.failure;
+    }
+  }
   const TauExperiment experiment{spec.initial.heaps, spec.seed, spec.fit_min, spec.fit_max,
                                  spec.initial.length * spec.initial.length / spec.params.C};
   nlohmann::json summary = write_tau_statistics(experiment, merge_times, dir);
@@ -50,6 +57,7 @@ nlohmann::json write_ensemble_statistics(const EnsembleData& data, const std::fi
   summary["C"] = spec.params.C;
   summary["L"] = spec.initial.length;
   summary["units"] = "dimensionless: C = 1, L = 1; times in L^2/C";
+  summary["failed_realisations"] = failed;  // left out of every statistic above
   summary["wall_time_s"] = data.wall_time_s;
   write_json_atomically(dir / "summary.json", summary);
   render_figures("coarsen1d_ensemble", dir);

@@ -210,3 +210,33 @@ TEST_CASE("coarsen1d CLI: ensemble is identical for any thread count and shard s
                               " --out " + quoted(box.dir / "twice")),
                       {"shard 0", shard0.string()});
 }
+
+TEST_CASE("coarsen1d CLI: a realisation the solver gives up on is recorded and left out, through shards and combine", "[coarsen1d][cli]") {
+  // The area model on a bed 0.003 L deep: some realisations reach the floor and their solver stops.
+  Sandbox box;
+  const std::string ensemble = "coarsen1d ensemble --runs 12 --heaps 20 --seed 1 --model area --bed-height 0.003 --threads 2";
+  const auto whole = box.nvs(ensemble + " --out " + quoted(box.dir / "whole") + " --json");
+  INFO(whole.err);
+  REQUIRE(whole.status == 0);
+  const auto summary = nlohmann::json::parse(whole.out);
+  const auto failed = summary.at("failed_realisations");
+  REQUIRE(failed.size() > 0);
+  REQUIRE(failed.size() < 12);
+  CHECK(summary.at("runs") == 12 - failed.size());
+  CHECK_THAT(whole.err, Catch::Matchers::Contains("left out of every statistic"));
+  // Realisation 0 is `run --seed 1`'s, with the ensemble's integrator and tolerance: alone it fails the same way, with exit 3.
+  REQUIRE(failed.contains("0"));
+  const auto alone = box.nvs("coarsen1d run --heaps 20 --seed 1 --model area --bed-height 0.003 --integrator nvs-dopri5 --rtol 1e-5");
+  CHECK(alone.status == 3);
+  CHECK_THAT(alone.err, Catch::Matchers::Contains(failed["0"].get<std::string>()));
+  // Two shards combined record the same failures and give the same statistics.
+  for (const char* shard : {"0/2", "1/2"}) {
+    REQUIRE(box.nvs(ensemble + " --shard " + shard + " --out " + quoted(box.dir / (std::string("s") + shard[0]))).status == 0);
+  }
+  const auto combined = box.nvs("coarsen1d combine " + quoted(box.dir / "s0") + " " + quoted(box.dir / "s1") + " --out " +
+                                quoted(box.dir / "combined") + " --json");
+  REQUIRE(combined.status == 0);
+  CHECK(nlohmann::json::parse(combined.out).at("failed_realisations") == failed);
+  CHECK(read_text(box.dir / "combined" / "tau_N.csv") == read_text(box.dir / "whole" / "tau_N.csv"));
+  CHECK(read_text(box.dir / "combined" / "slope_counts.csv") == read_text(box.dir / "whole" / "slope_counts.csv"));
+}
