@@ -2,7 +2,11 @@
 // standard step-size control, as an independent reference stepper for the work-precision study.
 // GSL has no root finding: after each accepted step that takes a slope through zero, the merge
 // time is located by Brent's method (gsl_root_fsolver_brent) on the step size of a single rk8pd
-// step from the start of that step, on the smallest crossing slope. Output times are hit exactly
+// step from the start of that step, on the smallest crossing slope, to the round-off floor (the
+// merge removes the heap whose slope is zero there, so a looser time would break the exact
+// conservation of the slopes' total length); each probe step is taken once (Brent's bracket ends
+// are looked up, not stepped again). The step size goes on from one merge interval to the next (a
+// merge changes one slope, not the time scale), as nvs-dopri5's does. Output times are hit exactly
 // by limiting the step, so with a trajectory the step sequence differs slightly from a run without.
 #include "integrator.hpp"
 
@@ -17,6 +21,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <utility>
 
 namespace nvs::coarsen1d {
 
@@ -48,7 +53,6 @@ class GslRk8pdIntegrator final : public Integrator {
     y_ = y0;
     g_.assign(system.root_count(), 0.0);
     g_before_.assign(system.root_count(), 0.0);
-    h_ = 0.0;
     ++stats_.segments;
   }
 
@@ -115,11 +119,21 @@ class GslRk8pdIntegrator final : public Integrator {
     std::vector<double> y_trial;
     std::vector<double> error;
     std::vector<double> g;
+    std::vector<std::pair<double, double>> taken;  // (h, value) of the probes so far
   };
 
   // Smallest root function after one rk8pd step of size h from the start of the crossing step.
   static double probe(double h, void* params) {
     auto* c = static_cast<ProbeContext*>(params);
+    for (const auto& [at, value] : c->taken) {
+      if (at == h) return value;
+    }
+    const double value = step_probe(h, c);
+    c->taken.emplace_back(h, value);
+    return value;
+  }
+
+  static double step_probe(double h, ProbeContext* c) {
     auto* self = c->self;
     c->y_trial = *c->y0;
     gsl_odeiv2_step_reset(self->probe_);
@@ -137,11 +151,11 @@ class GslRk8pdIntegrator final : public Integrator {
   AdvanceOutcome locate_root(double t_before, const std::vector<double>& y_before) {
     const std::size_t n = system_->size();
     ProbeContext context{this, t_before, &y_before, std::vector<double>(n), std::vector<double>(n),
-                         std::vector<double>(system_->root_count())};
+                         std::vector<double>(system_->root_count()), {}};
     gsl_function function{probe, &context};
     const double step = t_ - t_before;
     const double hi = bracket_root_from_above(function, 0.0, step, root_time_precision * (std::abs(t_before) + step));
-    probe(hi, &context);
+    step_probe(hi, &context);
     y_ = context.y_trial;
     t_ = t_before + hi;
     AdvanceOutcome outcome{t_, true, {}};
