@@ -17,6 +17,12 @@
 
 namespace nvs::cli {
 
+// Thrown by a verb that has written all its output and must still end with another exit status
+// (`nvs reproduce` when a row fell short: 1); main returns `status`.
+struct ExitStatus {
+  int status;
+};
+
 // Prints the verb's result: the JSON object on stdout when json is set; `text` goes to stderr.
 inline void report(bool json, const nlohmann::json& result, const std::string& text) {
   if (json) std::printf("%s\n", result.dump().c_str());

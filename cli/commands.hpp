@@ -40,4 +40,7 @@ void add_validate_commands(CLI::App& app);
 // The gas verbs of `nvs validate` (cli/gas_validate_commands.cpp).
 void add_gas_validate_commands(CLI::App& validate);
 
+// `nvs reproduce`: the thesis's results as one report (cli/reproduce_command.cpp).
+void add_reproduce_command(CLI::App& app);
+
 }  // namespace nvs::cli

@@ -1,6 +1,8 @@
 // nvs: the newtonstokes command line, `nvs <module> <verb> [options]` (SPEC.md section 3).
 // Thin subcommands over the libraries. Exit status: 0 success, 2 invalid input (the message names the
-// value and where it came from), 3 solver failure (the message says where and why).
+// value and where it came from), 3 solver failure (the message says where and why); `nvs reproduce`
+// ends with 1 when a row fell short.
+#include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
 #include "common/error.hpp"
 
@@ -21,6 +23,7 @@ int main(int argc, char** argv) {
   nvs::cli::add_chladni_commands(app);
   nvs::cli::add_dem_commands(app);
   nvs::cli::add_validate_commands(app);
+  nvs::cli::add_reproduce_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -32,6 +35,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     app.exit(e);
     return nvs::exit_input_error;
+  } catch (const nvs::cli::ExitStatus& e) {
+    return e.status;
   } catch (const nvs::InputError& e) {
     std::fprintf(stderr, "nvs: error: %s\n", e.what());
     return nvs::exit_input_error;
