@@ -22,7 +22,11 @@
 //     default integrator, uniform N0 = 500 with every integrator): one heap left after N0 - 1 merges,
 //     one heap fewer at each, total length conserved to 1e-12 relative (SPEC.md, issue 2).
 // (8) t_end = 1e6, far beyond the last event: the same events as without t_end, t_final = t_end.
+// (9) the merge bracket (root_bracket.hpp) on a function exactly zero at its upper end, and on one whose
+//     values change when evaluated again (as the area model's do), returns a point where it is not
+//     positive instead of GSL's abort on "endpoints do not straddle y=0" (which ended area ensembles).
 #include "coarsen1d/initial_states.hpp"
+#include "coarsen1d/root_bracket.hpp"
 #include "coarsen1d/simulate.hpp"
 
 #include <catch2/catch.hpp>
@@ -363,4 +367,18 @@ TEST_CASE("t_end far beyond the last event: same events, t_final = t_end", "[coa
       }
     }
   }
+}
+
+TEST_CASE("the merge bracket takes an upper end on zero, and a function that changes between calls", "[coarsen1d][edge]") {
+  gsl_function on_zero{[](double x, void*) { return 1.0 - x; }, nullptr};
+  CHECK(nvs::coarsen1d::bracket_root_from_above(on_zero, 0.0, 1.0, 1e-12) == 1.0);
+  // Positive at lo when first asked, then not: Brent's set-up sees no change of sign.
+  int calls = 0;
+  gsl_function changing{[](double x, void* counter) {
+                          const int call = ++*static_cast<int*>(counter);
+                          return x < 0.5 ? (call == 1 ? 1.0 : -1.0) : -1.0;
+                        },
+                        &calls};
+  const double at = nvs::coarsen1d::bracket_root_from_above(changing, 0.0, 1.0, 1e-12);
+  CHECK(at == 1.0);
 }
