@@ -61,8 +61,8 @@ std::string read_text(const fs::path& file) {
 }
 
 // Runs `nvs ARGS` (this binary), stdout into `stdout_file`, stderr appended to `stderr_file`;
-// returns the exit status (-1 when it could not start or did not exit).
-int run_nvs(const std::vector<std::string>& args, const fs::path& stdout_file, const fs::path& stderr_file) {
+// returns "" when it exited 0, else how it ended ("exited with status 3", "was killed by signal 6").
+std::string run_nvs(const std::vector<std::string>& args, const fs::path& stdout_file, const fs::path& stderr_file) {
   std::vector<std::string> argv_text{"nvs"};
   argv_text.insert(argv_text.end(), args.begin(), args.end());
   std::vector<char*> argv;
@@ -75,10 +75,12 @@ int run_nvs(const std::vector<std::string>& args, const fs::path& stdout_file, c
   pid_t pid = 0;
   const int started = posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
-  if (started != 0) return -1;
+  if (started != 0) return "could not start";
   int status = 0;
-  if (waitpid(pid, &status, 0) < 0 || !WIFEXITED(status)) return -1;
-  return WEXITSTATUS(status);
+  if (waitpid(pid, &status, 0) < 0) return "was lost (waitpid failed)";
+  if (WIFSIGNALED(status)) return "was killed by signal " + std::to_string(WTERMSIG(status));
+  if (WEXITSTATUS(status) != 0) return "exited with status " + std::to_string(WEXITSTATUS(status));
+  return "";
 }
 
 CsvTable read_csv(const fs::path& file) {
@@ -213,12 +215,12 @@ RowResult run_row(const Row& row, const RunPlaces& places) {
   std::vector<std::string> commands = row.prepare;
   if (!row.command.empty()) commands.push_back(row.command);
   for (const auto& command : commands) {
-    const int status = run_nvs(words(expand(command, paths)), stdout_file, stderr_file);
-    if (status != 0) {
+    const std::string failure = run_nvs(words(expand(command, paths)), stdout_file, stderr_file);
+    if (!failure.empty()) {
       result.seconds = seconds_since(start);
       result.status = "short";
-      result.problem = "nvs " + expand(command, shown_placeholders(row, places)) + " exited with status " +
-                       std::to_string(status) + " (its messages: " + row.id + "/stderr.txt)";
+      result.problem = "nvs " + expand(command, shown_placeholders(row, places)) + " " + failure +
+                       " (its messages: " + row.id + "/stderr.txt)";
       return result;
     }
   }
