@@ -20,7 +20,12 @@ std::string significant(double value, int digits) {
   return buffer;
 }
 
-std::string seconds_text(double seconds) { return significant(seconds, seconds < 10.0 ? 2 : 3); }
+std::string seconds_text(double seconds) {
+  if (seconds < 100.0) return significant(seconds, seconds < 10.0 ? 2 : 3);
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.0f", seconds);
+  return buffer;
+}
 
 std::string html(const std::string& text) {
   std::string out;
