@@ -20,11 +20,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iomanip>
 #include <numbers>
 #include <random>
 #include <set>
+#include <string_view>
 
 using namespace nvs;
 using namespace nvs::dem;
@@ -231,14 +234,26 @@ TEST_CASE("adaptive skin: thinner lists in a settled bed, the same motion as the
   CHECK(adaptive->state().skin < 0.5 * d.skin);
 }
 
-TEST_CASE("vector rows: the end of a step on AVX-512 rows equals the scalar loop bit for bit", "[dem][threads]") {
+// Hidden from the run of every test ([.]): tests/CMakeLists.txt registers it as a CTest entry of
+// its own whose SKIP_RETURN_CODE is NVS_TEST_SKIP_EXIT_CODE (defined there), because without the
+// rows both runs would take the scalar loop and the comparison could not fail, so CTest must show
+// it skipped, not passed. A build has the rows when the DEM engine was compiled for a CPU with
+// AVX-512 and FMA (rows_avx512.hpp; not with -DNVS_PORTABLE=ON). NVS_TEST_WITHOUT_VECTOR_ROWS=1 in
+// the environment takes the skip path on a build that has them, to check that path.
+TEST_CASE("vector rows: the end of a step on AVX-512 rows equals the scalar loop bit for bit", "[.][dem][threads][vector-rows]") {
   // The poured bed of the adaptive-skin test (friction, damping, walls, many contacts) on two
   // threads, so that some particles gather their reactions from the other thread's pairs; once
   // with the rows of eight particles (finish_rows.cpp), once with the scalar loop alone. The two
   // must give the same positions and velocities, not just close ones: the same operations in the
   // same order on each lane.
-  if (!Simulation::has_vector_rows()) {
-    WARN("this build has no AVX-512 rows: both runs take the scalar loop");
+  const char* forced = std::getenv("NVS_TEST_WITHOUT_VECTOR_ROWS");
+  const bool forced_skip = forced != nullptr && std::string_view(forced) == "1";
+  if (!Simulation::has_vector_rows() || forced_skip) {
+    std::printf("SKIPPED: %s: both runs would take the scalar loop\n",
+                forced_skip ? "NVS_TEST_WITHOUT_VECTOR_ROWS=1" : "this build has no AVX-512 rows");
+    std::fflush(stdout);
+    // Catch2 2.x has no skip: the dedicated exit status is how CTest learns of it.
+    std::_Exit(NVS_TEST_SKIP_EXIT_CODE);
   }
   const Scene s = poured_bed(400, 4e-3);
   DerivedParameters d;
