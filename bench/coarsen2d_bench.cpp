@@ -9,6 +9,7 @@
 #include "coarsen2d/cone_dynamics.hpp"
 #include "coarsen2d/initial_cones.hpp"
 #include "coarsen2d/volume_constraint.hpp"
+#include "common/gsl_errors.hpp"
 #include "timing.hpp"
 
 #include <cstdio>
@@ -27,6 +28,7 @@ using nvs::bench::sink;
 
 int main() {
   using namespace nvs::coarsen2d;
+  nvs::switch_off_gsl_error_handler();  // as nvs's main: a GSL failure is a SolverError (common/gsl_errors.hpp)
   const ConeModel model;
   std::printf("%-8s %18s %18s %16s %14s\n", "N", "cells, graph (s)", "cells, near (s)", "RHS (s)", "RHS / N (us)");
   for (const int n : {49, 100, 400, 1600}) {

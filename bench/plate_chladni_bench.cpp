@@ -5,6 +5,7 @@
 // Each timing repeats its work until at least min_seconds have passed. Prints a table on stdout.
 #include "chladni_theory/averaged_acceleration.hpp"
 #include "chladni_theory/trajectory_prediction.hpp"
+#include "common/gsl_errors.hpp"
 #include "plate_mechanics/deflection.hpp"
 #include "timing.hpp"
 
@@ -24,6 +25,7 @@ using nvs::bench::sink;
 
 int main() {
   using namespace nvs;
+  switch_off_gsl_error_handler();  // as nvs's main: a GSL failure is a SolverError (common/gsl_errors.hpp)
   std::printf("%-52s %14s %12s\n", "case", "s per call", "terms");
   struct Case {
     const char* name;

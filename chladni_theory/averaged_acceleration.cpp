@@ -1,12 +1,12 @@
 #include "chladni_theory/averaged_acceleration.hpp"
 
-#include "common/error.hpp"
+#include "common/gsl_errors.hpp"
 #include "common/units.hpp"
 
-#include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
 
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <string>
 
@@ -60,10 +60,11 @@ Acceleration averaged_acceleration(const PlateMode& mode, double x, double y) {
 
 NumericalAverage numerically_averaged_acceleration(const PlateMode& mode, double x, double y, double rel_tol) {
   const double period = 1.0 / mode.f;
-  gsl_integration_workspace* workspace = gsl_integration_workspace_alloc(quadrature_limit);
+  std::unique_ptr<gsl_integration_workspace, decltype(&gsl_integration_workspace_free)> owned_workspace(
+      require_gsl_allocation(gsl_integration_workspace_alloc(quadrature_limit), "cycle average of eq. 6.5: quadrature workspace"),
+      &gsl_integration_workspace_free);
+  gsl_integration_workspace* workspace = owned_workspace.get();
   NumericalAverage result;
-  gsl_error_handler_t* previous = gsl_set_error_handler_off();
-  int status = GSL_SUCCESS;
   for (bool y_component : {false, true}) {
     Integrand params{&mode, x, y, y_component};
     gsl_function f{&component, &params};
@@ -71,17 +72,12 @@ NumericalAverage numerically_averaged_acceleration(const PlateMode& mode, double
     // The integrand is a trigonometric polynomial whose average may vanish exactly (on nodal lines),
     // so a small absolute tolerance scaled by the largest term, g times the slope, is needed too.
     const double scale = gravity_acceleration * mode.amplitude() * (mode.k * pi / mode.Lx + mode.l * pi / mode.Ly);
-    const int s = gsl_integration_qag(&f, 0.0, period, 1e-3 * rel_tol * scale * period, rel_tol, quadrature_limit,
-                                      GSL_INTEG_GAUSS61, workspace, &value, &abserr);
-    if (s != GSL_SUCCESS) status = s;
+    require_gsl_success(gsl_integration_qag(&f, 0.0, period, 1e-3 * rel_tol * scale * period, rel_tol, quadrature_limit,
+                                            GSL_INTEG_GAUSS61, workspace, &value, &abserr),
+                        std::string("cycle average of eq. 6.5: quadrature of a_") + (y_component ? "y" : "x") + " over one period");
     result.evaluations += static_cast<int>(61 * (2 * workspace->size - 1));  // GK61 per interval, bisections add two
     (y_component ? result.value.ay : result.value.ax) = value / period;
     (y_component ? result.abserr.ay : result.abserr.ax) = abserr / period;
-  }
-  gsl_set_error_handler(previous);
-  gsl_integration_workspace_free(workspace);
-  if (status != GSL_SUCCESS) {
-    throw SolverError("cycle average of eq. 6.5: GSL quadrature failed (" + std::string(gsl_strerror(status)) + ")");
   }
   return result;
 }

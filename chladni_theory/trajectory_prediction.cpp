@@ -2,6 +2,7 @@
 
 #include "chladni_theory/averaged_acceleration.hpp"
 #include "common/error.hpp"
+#include "common/gsl_errors.hpp"
 #include "common/number_format.hpp"
 #include "common/sundials_support.hpp"
 #include "common/thread_pool.hpp"
@@ -15,6 +16,7 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <string>
 
 namespace nvs::chladni {
 
@@ -60,11 +62,11 @@ long integrate_gsl(Particle& particle, std::array<double, 4>& state, const Predi
   gsl_odeiv2_system system{&gsl_rhs, nullptr, 4, &particle};
   const std::array<double, 4> scales = absolute_scales(*particle.mode, options.t_end);
   std::unique_ptr<gsl_odeiv2_driver, decltype(&gsl_odeiv2_driver_free)> driver(
-      gsl_odeiv2_driver_alloc_scaled_new(&system, gsl_odeiv2_step_rk8pd, first_step_fraction / particle.mode->f,
-                                         options.rtol, options.rtol, 1.0, 0.0, scales.data()),
+      require_gsl_allocation(gsl_odeiv2_driver_alloc_scaled_new(&system, gsl_odeiv2_step_rk8pd, first_step_fraction / particle.mode->f,
+                                                                options.rtol, options.rtol, 1.0, 0.0, scales.data()),
+                             "trajectory: GSL rk8pd driver"),
       &gsl_odeiv2_driver_free);
-  if (!driver) throw SolverError("gsl_odeiv2_driver_alloc_scaled_new failed (out of memory?)");
-  gsl_odeiv2_driver_set_nmax(driver.get(), max_steps);
+  require_gsl_success(gsl_odeiv2_driver_set_nmax(driver.get(), max_steps), "trajectory: GSL rk8pd step limit");
   double t = 0.0;
   const int status = gsl_odeiv2_driver_apply(driver.get(), &t, options.t_end, state.data());
   if (status != GSL_SUCCESS) {

@@ -5,6 +5,7 @@
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
 #include "common/error.hpp"
+#include "common/gsl_errors.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -12,6 +13,8 @@
 #include <exception>
 
 int main(int argc, char** argv) {
+  // Before any command and any thread: a GSL failure must reach the catch of SolverError below.
+  nvs::switch_off_gsl_error_handler();
   CLI::App app{"nvs (newtonstokes): granular physics where air matters.\n"
                "Reduced Faraday-heap coarsening models and their tau_N statistics; plate mechanics and\n"
                "Chladni theory; figures."};

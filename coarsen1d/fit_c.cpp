@@ -6,6 +6,7 @@
 
 #include "common/csv_table.hpp"
 #include "common/error.hpp"
+#include "common/gsl_errors.hpp"
 #include "common/number_format.hpp"
 
 #include <gsl/gsl_errno.h>
@@ -16,7 +17,6 @@
 #include <cmath>
 #include <map>
 #include <memory>
-#include <new>
 #include <set>
 #include <utility>
 
@@ -137,23 +137,18 @@ struct GslFree {
   void operator()(T* p) const { Free(p); }
 };
 
-template <class T>
-T* checked(T* p) {
-  if (p == nullptr) throw std::bad_alloc();
-  return p;
-}
-
 // Least-squares quadratic in t over the 2 w + 1 samples centred on one sample; its derivative
 // there is dx/dt. Times are centred and scaled to [-1, 1] so the design matrix is well conditioned.
 class LocalQuadratic {
  public:
   explicit LocalQuadratic(std::size_t half_window)
       : w_(half_window),
-        design_(checked(gsl_matrix_alloc(2 * half_window + 1, quadratic_terms))),
-        x_(checked(gsl_vector_alloc(2 * half_window + 1))),
-        coefficients_(checked(gsl_vector_alloc(quadratic_terms))),
-        covariance_(checked(gsl_matrix_alloc(quadratic_terms, quadratic_terms))),
-        work_(checked(gsl_multifit_linear_alloc(2 * half_window + 1, quadratic_terms))) {}
+        design_(require_gsl_allocation(gsl_matrix_alloc(2 * half_window + 1, quadratic_terms), "fit-c: design matrix")),
+        x_(require_gsl_allocation(gsl_vector_alloc(2 * half_window + 1), "fit-c: sample vector")),
+        coefficients_(require_gsl_allocation(gsl_vector_alloc(quadratic_terms), "fit-c: coefficient vector")),
+        covariance_(require_gsl_allocation(gsl_matrix_alloc(quadratic_terms, quadratic_terms), "fit-c: covariance matrix")),
+        work_(require_gsl_allocation(gsl_multifit_linear_alloc(2 * half_window + 1, quadratic_terms),
+                                     "fit-c: least-squares workspace")) {}
 
   double derivative(const std::vector<const Row*>& series, std::size_t centre) {
     const double t0 = series[centre]->t;
@@ -286,8 +281,8 @@ FitCResult fit_c(const std::filesystem::path& peaks_csv, const FitCOptions& opti
   }
 
   double c1 = 0.0, cov11 = 0.0, sumsq = 0.0;
-  const int status = gsl_fit_mul(q.data(), 1, dxdt.data(), 1, q.size(), &c1, &cov11, &sumsq);
-  if (status != GSL_SUCCESS) throw SolverError(std::string("fit-c: gsl_fit_mul failed: ") + gsl_strerror(status));
+  require_gsl_success(gsl_fit_mul(q.data(), 1, dxdt.data(), 1, q.size(), &c1, &cov11, &sumsq),
+                      "fit-c: dx/dt against (l - r)/(l^2 + r^2) through the origin (gsl_fit_mul)");
   result.C = c1;
   result.C_stderr = std::sqrt(cov11);
   double mean = 0.0;

@@ -136,10 +136,14 @@ class GslRk8pdIntegrator final : public Integrator {
   static double step_probe(double h, ProbeContext* c) {
     auto* self = c->self;
     c->y_trial = *c->y0;
-    gsl_odeiv2_step_reset(self->probe_);
-    const int status = gsl_odeiv2_step_apply(self->probe_, c->t0, h, c->y_trial.data(), c->error.data(), nullptr,
-                                             nullptr, &self->gsl_system_);
-    if (status != GSL_SUCCESS) return -std::numeric_limits<double>::infinity();
+    // A step that fails says nothing of the root: -infinity, which is past it for the bracket's
+    // ends and, inside Brent's iteration, GSL's "function value is not finite", a SolverError
+    // there (an exception must not be thrown through GSL's C frames from here).
+    if (gsl_odeiv2_step_reset(self->probe_) != GSL_SUCCESS ||
+        gsl_odeiv2_step_apply(self->probe_, c->t0, h, c->y_trial.data(), c->error.data(), nullptr, nullptr,
+                              &self->gsl_system_) != GSL_SUCCESS) {
+      return -std::numeric_limits<double>::infinity();
+    }
     self->system_->roots(c->y_trial.data(), c->g.data());
     double smallest = std::numeric_limits<double>::infinity();
     for (std::size_t k = 0; k < c->g.size(); ++k) {

@@ -1,9 +1,15 @@
+// Brent's method for bracket_root_from_above (root_bracket.hpp). GSL's failures (a function value
+// that is not finite, an iteration that cannot go on) are SolverErrors, not a point taken on trust;
+// a function exactly zero at hi, or one that no longer straddles zero when GSL evaluates its ends
+// again, has hi returned as it is.
 #include "root_bracket.hpp"
 
-#include "common/error.hpp"
+#include "common/gsl_errors.hpp"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_roots.h>
+
+#include <memory>
 
 namespace nvs::coarsen1d {
 
@@ -14,28 +20,24 @@ constexpr int max_root_iterations = 200;
 }  // namespace
 
 double bracket_root_from_above(gsl_function& function, double lo, double hi, double width) {
-  // A function exactly zero at hi has its root there; Brent's method needs a strict change of sign
-  // (GSL's default handler aborts the process on "endpoints do not straddle y=0", as the area
-  // model's ensembles did), so that end is returned as it is.
+  // Brent's method needs a strict change of sign: at a function exactly zero at hi the root is hi.
   if (GSL_FN_EVAL(&function, lo) <= 0.0 || GSL_FN_EVAL(&function, hi) >= 0.0) return hi;
-  gsl_root_fsolver* solver = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-  if (!solver) throw SolverError("GSL root solver allocation failed");
+  std::unique_ptr<gsl_root_fsolver, decltype(&gsl_root_fsolver_free)> solver(
+      require_gsl_allocation(gsl_root_fsolver_alloc(gsl_root_fsolver_brent), "merge location: Brent root solver"),
+      &gsl_root_fsolver_free);
+  // A function whose values at lo and hi change when evaluated again (the area model solves its
+  // heights by Newton's method from the last ones) may no longer straddle zero: then hi is kept.
+  const int set = gsl_root_fsolver_set(solver.get(), &function, lo, hi);
+  if (set == GSL_EINVAL) return hi;
+  require_gsl_success(set, "merge location: Brent bracket");
   double best = hi;
-  // A function whose values at lo and hi change when evaluated again (the area model solves its heights
-  // by Newton's method from the last ones) may no longer straddle zero here: then hi is kept.
-  gsl_error_handler_t* previous = gsl_set_error_handler_off();
-  const int set = gsl_root_fsolver_set(solver, &function, lo, hi);
-  gsl_set_error_handler(previous);
-  if (set == GSL_SUCCESS) {
-    for (int iteration = 0; iteration < max_root_iterations; ++iteration) {
-      if (gsl_root_fsolver_iterate(solver) != GSL_SUCCESS) break;
-      const double lower = gsl_root_fsolver_x_lower(solver);
-      const double upper = gsl_root_fsolver_x_upper(solver);
-      if (GSL_FN_EVAL(&function, upper) <= 0.0) best = upper;
-      if (upper - lower <= width && best == upper) break;
-    }
+  for (int iteration = 0; iteration < max_root_iterations; ++iteration) {
+    require_gsl_success(gsl_root_fsolver_iterate(solver.get()), "merge location: Brent iteration");
+    const double lower = gsl_root_fsolver_x_lower(solver.get());
+    const double upper = gsl_root_fsolver_x_upper(solver.get());
+    if (GSL_FN_EVAL(&function, upper) <= 0.0) best = upper;
+    if (upper - lower <= width && best == upper) break;
   }
-  gsl_root_fsolver_free(solver);
   return best;
 }
 

@@ -4,6 +4,7 @@
 #include "coarsen2d/apollonius_neighbours.hpp"
 #include "coarsen2d/cell_boundary.hpp"
 #include "common/error.hpp"
+#include "common/gsl_errors.hpp"
 
 #include <gsl/gsl_integration.h>
 
@@ -13,6 +14,7 @@
 #include <map>
 #include <memory>
 #include <numbers>
+#include <string>
 
 namespace nvs::coarsen2d {
 
@@ -25,13 +27,14 @@ constexpr double min_partition_width = 1e-12;  // in t; below this an interval's
 class GaussLegendre {
  public:
   explicit GaussLegendre(int points) {
+    const std::string what = "Gauss-Legendre rule of " + std::to_string(points) + " points";
     std::unique_ptr<gsl_integration_glfixed_table, decltype(&gsl_integration_glfixed_table_free)> table(
-        gsl_integration_glfixed_table_alloc(static_cast<std::size_t>(points)), &gsl_integration_glfixed_table_free);
-    if (!table) throw SolverError("gsl_integration_glfixed_table_alloc(" + std::to_string(points) + ") failed");
+        require_gsl_allocation(gsl_integration_glfixed_table_alloc(static_cast<std::size_t>(points)), what),
+        &gsl_integration_glfixed_table_free);
     nodes_.resize(static_cast<std::size_t>(points));
     weights_.resize(static_cast<std::size_t>(points));
     for (std::size_t i = 0; i < nodes_.size(); ++i) {
-      gsl_integration_glfixed_point(-1.0, 1.0, i, &nodes_[i], &weights_[i], table.get());
+      require_gsl_success(gsl_integration_glfixed_point(-1.0, 1.0, i, &nodes_[i], &weights_[i], table.get()), what);
     }
   }
   const std::vector<double>& nodes() const { return nodes_; }

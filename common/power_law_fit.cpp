@@ -1,10 +1,10 @@
 #include "power_law_fit.hpp"
 
 #include "error.hpp"
+#include "gsl_errors.hpp"
 #include "number_format.hpp"
 
 #include <gsl/gsl_cdf.h>
-#include <gsl/gsl_errno.h>
 #include <gsl/gsl_fit.h>
 
 #include <algorithm>
@@ -31,9 +31,9 @@ PowerLawFit fit_power_law(std::span<const double> x, std::span<const double> y,
     weight.push_back(1.0 / (sigma_log * sigma_log));
   }
   double c0 = 0, c1 = 0, cov00 = 0, cov01 = 0, cov11 = 0, chi2 = 0;
-  const int status = gsl_fit_wlinear(log_x.data(), 1, weight.data(), 1, log_y.data(), 1, log_x.size(), &c0, &c1,
-                                     &cov00, &cov01, &cov11, &chi2);
-  if (status != GSL_SUCCESS) throw SolverError(std::string("power-law fit: gsl_fit_wlinear failed: ") + gsl_strerror(status));
+  require_gsl_success(gsl_fit_wlinear(log_x.data(), 1, weight.data(), 1, log_y.data(), 1, log_x.size(), &c0, &c1,
+                                      &cov00, &cov01, &cov11, &chi2),
+                      "power-law fit: weighted least squares of log y on log x (gsl_fit_wlinear)");
   PowerLawFit fit;
   fit.points = static_cast<int>(log_x.size());
   const double dof = static_cast<double>(log_x.size() - 2);

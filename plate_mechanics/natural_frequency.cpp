@@ -1,6 +1,7 @@
 #include "plate_mechanics/natural_frequency.hpp"
 
 #include "common/error.hpp"
+#include "common/gsl_errors.hpp"
 #include "common/number_format.hpp"
 
 #include <gsl/gsl_errno.h>
@@ -80,25 +81,23 @@ AirFrequency natural_angular_frequency_in_air(const Plate& plate, int k, int l, 
                         "sqrt(B/rho_air)): eq. 6.10 has no real added mass, the mode radiates");
     }
   }
+  const std::string what = "in-air frequency of the " + std::to_string(k) + "x" + std::to_string(l) + " mode";
   gsl_function f{&air_balance, &balance};
   std::unique_ptr<gsl_root_fsolver, decltype(&gsl_root_fsolver_free)> solver(
-      gsl_root_fsolver_alloc(gsl_root_fsolver_brent), &gsl_root_fsolver_free);
-  gsl_error_handler_t* previous = gsl_set_error_handler_off();
-  int status = gsl_root_fsolver_set(solver.get(), &f, 0.0, upper);
+      require_gsl_allocation(gsl_root_fsolver_alloc(gsl_root_fsolver_brent), what + ": Brent root solver"),
+      &gsl_root_fsolver_free);
+  require_gsl_success(gsl_root_fsolver_set(solver.get(), &f, 0.0, upper), what + ": Brent bracket [0, " + format_double(upper) + "]");
+  const std::string iteration = what + ": Brent iteration";
   int iterations = 0;
-  double lo = 0.0, hi = upper;
-  while (status == GSL_SUCCESS && iterations < max_brent_iterations) {
+  bool converged = false;
+  while (!converged && iterations < max_brent_iterations) {
     ++iterations;
-    status = gsl_root_fsolver_iterate(solver.get());
-    if (status != GSL_SUCCESS) break;
-    lo = gsl_root_fsolver_x_lower(solver.get());
-    hi = gsl_root_fsolver_x_upper(solver.get());
-    if (gsl_root_test_interval(lo, hi, 0.0, brent_rel_tol) == GSL_SUCCESS) break;
+    require_gsl_success(gsl_root_fsolver_iterate(solver.get()), iteration);
+    const double lo = gsl_root_fsolver_x_lower(solver.get()), hi = gsl_root_fsolver_x_upper(solver.get());
+    converged = gsl_root_test_interval(lo, hi, 0.0, brent_rel_tol) == GSL_SUCCESS;
   }
-  gsl_set_error_handler(previous);
-  if (status != GSL_SUCCESS || iterations >= max_brent_iterations) {
-    throw SolverError("in-air frequency of the " + std::to_string(k) + "x" + std::to_string(l) +
-                      " mode: Brent iteration did not converge (GSL: " + gsl_strerror(status) + ")");
+  if (!converged) {
+    throw SolverError(what + ": Brent iteration did not converge in " + std::to_string(max_brent_iterations) + " iterations");
   }
   const double u = gsl_root_fsolver_root(solver.get());
   AirFrequency result;

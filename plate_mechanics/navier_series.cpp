@@ -11,15 +11,15 @@
 #include "plate_mechanics/compensated_sum.hpp"
 #include "plate_mechanics/deflection.hpp"
 
-#include "common/error.hpp"
+#include "common/gsl_errors.hpp"
 
-#include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <string>
 #include <vector>
 
 namespace nvs::plate {
@@ -63,7 +63,8 @@ double row_bound_over_m(double mu, void* params) {
 }
 
 struct QuadratureWorkspace {
-  gsl_integration_workspace* w = gsl_integration_workspace_alloc(quadrature_limit);
+  gsl_integration_workspace* w =
+      require_gsl_allocation(gsl_integration_workspace_alloc(quadrature_limit), "Navier series: the tail-bound quadrature's workspace");
   ~QuadratureWorkspace() { gsl_integration_workspace_free(w); }
 };
 
@@ -73,13 +74,9 @@ double outer_tail(const RowGeometry& r, double a, long long M) {
   gsl_function f{&row_bound_over_m, &params};
   QuadratureWorkspace workspace;
   double result = 0.0, abserr = 0.0;
-  gsl_error_handler_t* previous = gsl_set_error_handler_off();
-  const int status = gsl_integration_qagiu(&f, static_cast<double>(M), 0.0, quadrature_rel_tol, quadrature_limit,
-                                           workspace.w, &result, &abserr);
-  gsl_set_error_handler(previous);
-  if (status != GSL_SUCCESS) {
-    throw SolverError("Navier series: the tail-bound quadrature failed (GSL: " + std::string(gsl_strerror(status)) + ")");
-  }
+  require_gsl_success(gsl_integration_qagiu(&f, static_cast<double>(M), 0.0, quadrature_rel_tol, quadrature_limit,
+                                            workspace.w, &result, &abserr),
+                      "Navier series: the tail-bound quadrature from row " + std::to_string(M));
   return 0.5 * (result + abserr);
 }
 

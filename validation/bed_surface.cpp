@@ -2,12 +2,14 @@
 #include "validation/bed_surface.hpp"
 
 #include "common/error.hpp"
+#include "common/gsl_errors.hpp"
 
 #include <gsl/gsl_fit.h>
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
 
 namespace nvs::validation {
 
@@ -46,9 +48,8 @@ std::vector<double> surface_heights(std::size_t n, const double* x, const double
 double flank_angle_deg(const std::vector<double>& x, const std::vector<double>& h) {
   if (x.size() < 2) return std::nan("");
   double c0 = 0.0, c1 = 0.0, cov00 = 0.0, cov01 = 0.0, cov11 = 0.0, sumsq = 0.0;
-  if (gsl_fit_linear(x.data(), 1, h.data(), 1, x.size(), &c0, &c1, &cov00, &cov01, &cov11, &sumsq) != 0) {
-    throw SolverError("bed surface: the least-squares line through a flank failed (GSL)");
-  }
+  require_gsl_success(gsl_fit_linear(x.data(), 1, h.data(), 1, x.size(), &c0, &c1, &cov00, &cov01, &cov11, &sumsq),
+                      "bed surface: the least-squares line through a flank of " + std::to_string(x.size()) + " columns");
   return std::atan(std::abs(c1)) * 180.0 / std::numbers::pi;
 }
 

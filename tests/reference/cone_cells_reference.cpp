@@ -70,18 +70,6 @@ constexpr int kRightWall = -2;
 constexpr int kBottomWall = -3;
 constexpr int kTopWall = -4;
 
-// GSL's default handler aborts; errors come back as status codes instead. Restored on scope exit.
-class GslHandlerOff {
- public:
-  GslHandlerOff() : previous_(gsl_set_error_handler_off()) {}
-  ~GslHandlerOff() { gsl_set_error_handler(previous_); }
-  GslHandlerOff(const GslHandlerOff&) = delete;
-  GslHandlerOff& operator=(const GslHandlerOff&) = delete;
-
- private:
-  gsl_error_handler_t* previous_;
-};
-
 // A double in error messages, to all its digits.
 std::string exact(double v) {
   char buf[32];
@@ -494,7 +482,6 @@ class EnvelopeLine {
 std::vector<BruteCell> brute_force_cells(const std::vector<BruteCone>& cones, double L, double tan_alpha,
                                          double rel_tol) {
   validate(cones, L, tan_alpha, rel_tol);
-  const GslHandlerOff handler_off;
   const Landscape land = make_landscape(cones, L, tan_alpha);
   const Workspace w = make_workspace();
   std::vector<BruteCell> cells(cones.size(), BruteCell{true, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0});
@@ -505,7 +492,6 @@ std::vector<BruteCell> brute_force_cells(const std::vector<BruteCone>& cones, do
 double brute_force_envelope_volume(const std::vector<BruteCone>& cones, double L, double tan_alpha,
                                    double rel_tol) {
   validate(cones, L, tan_alpha, rel_tol);
-  const GslHandlerOff handler_off;
   const Landscape land = make_landscape(cones, L, tan_alpha);
   const EnvelopeLine line(land, rel_tol);
   const Workspace w = make_workspace();

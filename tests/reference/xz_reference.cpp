@@ -24,6 +24,7 @@
 #include <cmath>
 #include <memory>
 #include <stdexcept>
+#include <string>
 
 namespace nvs::reference {
 namespace {
@@ -107,6 +108,12 @@ struct RootFree {
   void operator()(gsl_root_fsolver* s) const { gsl_root_fsolver_free(s); }
 };
 
+// With GSL's handler off (tests/test_main.cpp) a failure is only its status: a reference that
+// went on past one would be trusted by the tests.
+void require_success(int status, const char* what) {
+  if (status != GSL_SUCCESS) throw std::runtime_error(std::string("xz_reference: ") + what + ": " + gsl_strerror(status));
+}
+
 // Slope `slope` after one step of length t - t_prev from the accepted state y_prev.
 struct Probe {
   gsl_odeiv2_step* step;
@@ -120,7 +127,7 @@ struct Probe {
   void state_at(double t) {
     y = *y_prev;
     yerr.resize(y.size());
-    gsl_odeiv2_step_reset(step);
+    require_success(gsl_odeiv2_step_reset(step), "step reset while locating a merge");
     if (gsl_odeiv2_step_apply(step, t_prev, t - t_prev, y.data(), yerr.data(), nullptr, nullptr, system) !=
         GSL_SUCCESS) {
       throw std::runtime_error("xz_reference: step failed while locating a merge");
@@ -139,10 +146,11 @@ double probe_value(double t, void* probe) { return static_cast<Probe*>(probe)->v
 double locate_root(Probe& probe, double t_lo, double t_hi) {
   if (probe.value(t_hi) == 0.0) return t_hi;
   std::unique_ptr<gsl_root_fsolver, RootFree> solver(gsl_root_fsolver_alloc(gsl_root_fsolver_brent));
+  if (!solver) throw std::runtime_error("xz_reference: no Brent root solver from GSL");
   gsl_function f{&probe_value, &probe};
-  gsl_root_fsolver_set(solver.get(), &f, t_lo, t_hi);
+  require_success(gsl_root_fsolver_set(solver.get(), &f, t_lo, t_hi), "Brent bracket of a merge");
   for (int iteration = 0; iteration < 200; ++iteration) {
-    gsl_root_fsolver_iterate(solver.get());
+    require_success(gsl_root_fsolver_iterate(solver.get()), "Brent iteration on a merge");
     const double lo = gsl_root_fsolver_x_lower(solver.get());
     const double hi = gsl_root_fsolver_x_upper(solver.get());
     if (gsl_root_test_interval(lo, hi, 2.0 * DBL_EPSILON * std::abs(t_hi), 2.0 * DBL_EPSILON) == GSL_SUCCESS) break;
@@ -205,6 +213,7 @@ XzResult integrate_peak_form(const coarsen1d::Landscape& initial, const coarsen1
     std::unique_ptr<gsl_odeiv2_control, ControlFree> control(
         gsl_odeiv2_control_standard_new(tol * shortest, tol, 1.0, 0.0));
     std::unique_ptr<gsl_odeiv2_evolve, EvolveFree> evolve(gsl_odeiv2_evolve_alloc(dim));
+    if (!step || !probe_step || !control || !evolve) throw std::runtime_error("xz_reference: no odeiv2 objects from GSL");
 
     y.assign(dim, 0.0);
     double h = 1e-3 * shortest * shortest / params.C;
