@@ -18,6 +18,7 @@ packages=(
   nlohmann-json3-dev  # JSON output
   libtomlplusplus-dev # scene files
   gnuplot-nox         # figures (PNG via pngcairo, SVG)
+  python3             # bench/fuzz, the fuzz of the input parsers that CI runs
 )
 if [ "${1:-}" = "--bench" ]; then
   packages+=(
