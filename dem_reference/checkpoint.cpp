@@ -4,10 +4,14 @@
 #include "common/error.hpp"
 #include "common/number_format.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <type_traits>
+#include <vector>
 
 namespace nvs::dem {
 
@@ -20,6 +24,7 @@ constexpr char magic[8] = {'N', 'V', 'S', 'D', 'E', 'M', 'C', 'K'};
 // scene with gas from a gas at rest (the vacuum-settled bed of faraday_box_settle.toml).
 constexpr std::uint32_t format_version = 4;
 constexpr std::uint32_t oldest_readable_format = 2;
+constexpr double max_position = 1e100;  // m
 
 class Writer {
  public:
@@ -72,6 +77,95 @@ void each_particle_array(P& p, Io&& io) {
   for (auto* a : {&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.wx, &p.wy, &p.wz, &p.fx, &p.fy, &p.fz, &p.tx, &p.ty, &p.tz,
                   &p.radius, &p.mass, &p.inv_mass, &p.inv_inertia}) {
     io(*a);
+  }
+}
+
+template <class Array>
+bool all_finite(const Array& values) {
+  return std::all_of(values.begin(), values.end(), [](const auto& v) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(v)>, Vec3>) {
+      return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+    } else {
+      return std::isfinite(v);
+    }
+  });
+}
+
+// Compressed rows (start of size n + 1 from 0, not decreasing, ending at the entry count).
+bool valid_rows(const std::vector<std::uint32_t>& start, std::size_t n, std::size_t entries) {
+  if (start.size() != n + 1 || start.front() != 0 || start.back() != entries) return false;
+  return std::is_sorted(start.begin(), start.end());
+}
+
+// What the engine indexes and steps with, checked before it sees the state: sizes, the neighbour
+// list's structure, finite values, counters that count. A checkpoint the engine wrote meets all of
+// it; a damaged one must be refused here, naming the file, not crash or spin inside a step.
+void check_state(const Reader& r, const EngineState& s, std::size_t n, std::size_t scene_particles, double dt,
+                 bool particle_contacts) {
+  const Particles& p = s.particles;
+  each_particle_array(p, [&](const aligned_vector<double>& a) {
+    if (a.size() != n) r.fail("a particle array holds " + std::to_string(a.size()) + " values, the header says " + std::to_string(n) + " particles");
+    if (!all_finite(a)) r.fail("a particle array holds a value that is not finite");
+  });
+  for (std::size_t i = 0; i < n; ++i) {
+    // Far beyond any scene, and where the neighbour grid's extent would overflow.
+    if (std::max({std::abs(p.x[i]), std::abs(p.y[i]), std::abs(p.z[i])}) > max_position) {
+      r.fail("particle " + std::to_string(i) + " lies at (" + format_double(p.x[i]) + ", " + format_double(p.y[i]) + ", " +
+             format_double(p.z[i]) + ") m");
+    }
+    if (!(p.radius[i] > 0.0 && p.mass[i] > 0.0 && p.inv_mass[i] >= 0.0 && p.inv_inertia[i] >= 0.0)) {
+      r.fail("particle " + std::to_string(i) + " has radius " + format_double(p.radius[i]) + " m and mass " +
+             format_double(p.mass[i]) + " kg (both must be positive)");
+    }
+  }
+  if (p.id.size() != n) r.fail(std::to_string(p.id.size()) + " particle ids for " + std::to_string(n) + " particles");
+  std::vector<std::uint8_t> seen(scene_particles, 0);
+  for (const std::int64_t id : p.id) {
+    if (id < 0 || static_cast<std::uint64_t>(id) >= scene_particles || seen[static_cast<std::size_t>(id)]++ != 0) {
+      r.fail("particle id " + std::to_string(id) + " is not one of the scene's " + std::to_string(scene_particles) +
+             " particles or appears twice");
+    }
+  }
+  const NeighbourList& nl = s.neighbours;
+  const std::size_t pairs = nl.partner.size();
+  // A scene without bead-bead contacts keeps no list at all.
+  const bool unlisted = nl.row_start.empty() && nl.column_start.empty() && pairs == 0 && nl.stretch.empty() &&
+                        nl.column_pair.empty() && nl.outer_shell_pairs == 0;
+  if (!(unlisted && !particle_contacts) && (!valid_rows(nl.row_start, n, pairs) || nl.stretch.size() != pairs || !valid_rows(nl.column_start, n, pairs) ||
+      nl.column_pair.size() != pairs || nl.outer_shell_pairs > pairs)) {
+    r.fail("the neighbour list's arrays do not fit together (" + std::to_string(pairs) + " pairs of " +
+           std::to_string(n) + " particles)");
+  }
+  for (std::size_t i = 0; i < n && !unlisted; ++i) {
+    for (std::uint32_t q = nl.row_start[i]; q < nl.row_start[i + 1]; ++q) {
+      if (nl.partner[q] <= i || nl.partner[q] >= n) r.fail("neighbour pair " + std::to_string(q) + " of particle " + std::to_string(i) + " has partner " + std::to_string(nl.partner[q]));
+    }
+    for (std::uint32_t k = nl.column_start[i]; k < nl.column_start[i + 1]; ++k) {
+      if (nl.column_pair[k] >= pairs || nl.partner[nl.column_pair[k]] != i) {
+        r.fail("the neighbour list's column of particle " + std::to_string(i) + " names pair " + std::to_string(nl.column_pair[k]) + ", not one of its own");
+      }
+    }
+  }
+  if (!all_finite(nl.stretch) || !all_finite(s.wall_stretch)) r.fail("a contact spring is not finite");
+  for (const auto* reference : {&s.reference_x, &s.reference_y, &s.reference_z}) {
+    if (reference->size() != n || !all_finite(*reference)) r.fail("the neighbour list's reference positions do not fit " + std::to_string(n) + " particles or are not finite");
+  }
+  // The engine sets time = steps dt after every step, so anything else is damage.
+  if (s.steps < 0 || s.time != static_cast<double>(s.steps) * dt) {
+    r.fail("time " + format_double(s.time) + " s is not step " + std::to_string(s.steps) + " of " + format_double(dt) + " s");
+  }
+  if (s.neighbour_builds < 0 || s.contacts < 0 || s.list_built_step < 0 || s.list_built_step > s.steps ||
+      s.removed_particles < 0 || static_cast<std::uint64_t>(s.removed_particles) > scene_particles - n) {
+    r.fail("a step, build, contact or removal count is out of range");
+  }
+  for (const double v : {s.dissipated, s.boundary_work, s.stored, s.removed_energy, s.gas_work}) {
+    if (!std::isfinite(v)) r.fail("an energy accumulator is not finite");
+  }
+  for (const double v : {s.max_overlap_fraction, s.last_max_overlap_fraction, s.skin}) {
+    if (!(v >= 0.0 && std::isfinite(v))) r.fail("an overlap fraction or the skin is negative or not finite");
+  }
+  if (!s.field_force.empty() && (s.field_force.size() != n || !all_finite(s.field_force))) {
+    r.fail("the gas's forces do not fit " + std::to_string(n) + " particles or are not finite");
   }
 }
 
@@ -162,9 +256,15 @@ void restore_checkpoint(const std::filesystem::path& path, Simulation& sim, GasO
   if (!r.at_end()) r.fail("trailing bytes");
   const bool drop_gas = has_field && !sim.force_field();
   if (drop_gas && gas == GasOnRestart::refuse) r.fail("holds a gas; the scene has none (--drop-gas switches it off)");
+  check_state(r, s, n, sim.particles().size(), dt, sim.settings().particle_contacts);
+  if (!all_finite(field_state)) r.fail("the gas state holds a value that is not finite");
   if (drop_gas) s.field_force.clear();
-  sim.restore(std::move(s));
-  if (has_field && !drop_gas) sim.force_field()->restore_state(field_state);
+  try {
+    sim.restore(std::move(s));
+    if (has_field && !drop_gas) sim.force_field()->restore_state(field_state);
+  } catch (const InputError& e) {
+    r.fail(e.what());
+  }
 }
 
 }  // namespace nvs::dem

@@ -40,7 +40,10 @@ struct CellGrid {
     for (;;) {
       for (int a = 0; a < 3; ++a) {
         const double extent = a == 0 ? hi.x - lo.x : a == 1 ? hi.y - lo.y : hi.z - lo.z;
-        count[a] = static_cast<long long>(std::floor(extent / width)) + 1;
+        // Held at the cap before the conversion, which overflows (undefined) for a particle very
+        // far away; above the cap the cells widen anyway.
+        const double cells = std::floor(extent / width) + 1.0;
+        count[a] = cells <= cap ? static_cast<long long>(cells) : static_cast<long long>(cap) + 1;
       }
       if (static_cast<double>(count[0]) * static_cast<double>(count[1]) * static_cast<double>(count[2]) <= cap) break;
       width *= 1.5;

@@ -66,7 +66,8 @@ SceneRunReport run_scene(const Scene& scene, const SceneRunOptions& options) {
   const long long last_step = std::llround(t_end / dt);
   const long long first_step = sim->state().steps;
   if (last_step < first_step) {
-    throw InputError("--t-end = " + format_double(t_end) + " s lies before the checkpoint's time " + format_double(sim->time()) + " s");
+    throw InputError("--t-end = " + format_double(t_end) + " s lies before the time " + format_double(sim->time()) +
+                     " s of checkpoint " + (options.restart ? options.restart->string() : std::string("(none)")));
   }
   const long long run_steps = last_step - first_step;
   const long long snapshot_every = interval_steps(scene.output.snapshot_every, dt, std::max(1LL, run_steps));

@@ -94,7 +94,7 @@ void Simulation::update_field(bool advance) {
 void Simulation::restore(EngineState state) {
   const std::size_t n = state.particles.size();
   if (n > state_.particles.size() || state.wall_stretch.size() != n * surface_count()) {
-    throw InputError("checkpoint holds " + std::to_string(n) + " particles and " + std::to_string(state.wall_stretch.size()) +
+    throw InputError("holds " + std::to_string(n) + " particles and " + std::to_string(state.wall_stretch.size()) +
                      " wall contacts; the scene has " + std::to_string(state_.particles.size()) + " particles and " +
                      std::to_string(surface_count()) + " surfaces");
   }

@@ -3,12 +3,14 @@
 
 #include "common/elapsed.hpp"
 #include "common/error.hpp"
+#include "common/number_format.hpp"
 #include "common/worker_team.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <string>
 
 namespace nvs::dem::coupling {
 
@@ -238,22 +240,34 @@ std::vector<double> GasCoupling::saved_state() const {
   return values;
 }
 
+namespace {
+
+// A count kept as a double in the saved state: a whole number a double holds exactly.
+long long saved_count(double value, const char* what) {
+  if (!(value >= 0.0 && value <= 9007199254740992.0 && value == std::floor(value))) {
+    throw InputError(std::string("the gas state's ") + what + " is " + format_double(value) + ", not a count");
+  }
+  return static_cast<long long>(value);
+}
+
+}  // namespace
+
 void GasCoupling::restore_state(const std::vector<double>& values) {
   if (cycle_) {
     if (values.size() != 1) {
-      throw InputError("checkpoint: the gas state holds " + std::to_string(values.size()) +
+      throw InputError("the gas state holds " + std::to_string(values.size()) +
                        " values; a one-way coupled gas keeps 1 (a checkpoint of a two-way run does not restart a one-way one)");
     }
-    tally_.replayed_levels = static_cast<long long>(values[0]);
+    tally_.replayed_levels = saved_count(values[0], "count of replayed levels");
     return;
   }
   std::size_t expected = 1;
   each_saved_field(gas_.fields(), [&](const gas::Field& f) { expected += f.values().size(); });
   if (values.size() != expected) {
-    throw InputError("checkpoint: the gas state holds " + std::to_string(values.size()) + " values; this scene's grid needs " +
+    throw InputError("the gas state holds " + std::to_string(values.size()) + " values; this scene's grid needs " +
                      std::to_string(expected));
   }
-  tally_.gas_steps = static_cast<long long>(values[0]);
+  tally_.gas_steps = saved_count(values[0], "count of gas steps");
   std::size_t at = 1;
   each_saved_field(gas_.fields(), [&](gas::Field& f) {
     std::copy(values.begin() + static_cast<std::ptrdiff_t>(at), values.begin() + static_cast<std::ptrdiff_t>(at + f.values().size()), f.values().begin());
