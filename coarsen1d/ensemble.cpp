@@ -55,6 +55,7 @@ EnsembleSpec spec_from_json(const nlohmann::json& j, const std::string& source) 
     EnsembleSpec spec;
     spec.runs = j.at("runs").get<int>();
     spec.initial.heaps = j.at("heaps").get<int>();
+    if (spec.initial.heaps < 1) throw InputError(source + ": heaps = " + std::to_string(spec.initial.heaps) + ": need at least 1");
     spec.seed = j.at("seed").get<std::uint64_t>();
     spec.initial.distribution = parse_distribution(j.at("dist").get<std::string>(), source);
     spec.initial.sigma = j.at("sigma").get<double>();
@@ -242,6 +243,11 @@ EnsembleData read_ensemble_raw(const std::filesystem::path& dir) {
         std::from_chars(fields[1].data(), fields[1].data() + fields[1].size(), merges_count).ec != std::errc() ||
         fields.size() != merges_count + 2) {
       fail("malformed record '" + line.substr(0, 60) + "'");
+    }
+    // N0 heaps merge at most N0 - 1 times; more would index lifetimes of N < 1 heaps.
+    if (merges_count > static_cast<std::size_t>(data.spec.initial.heaps - 1)) {
+      fail(std::to_string(merges_count) + " merges, but " + std::to_string(data.spec.initial.heaps) +
+           " heaps merge at most " + std::to_string(data.spec.initial.heaps - 1) + " times");
     }
     for (std::size_t k = 0; k < merges_count; ++k) {
       double t = 0.0;

@@ -12,6 +12,8 @@
 // (4) `ensemble --runs 40 --heaps 30 --seed 7` with 1 thread, with 2 threads, and as shards 0/2 and
 //     1/2 joined by `combine`: byte-identical tau_N.csv and merge_times.csv; summary.json has the
 //     contract keys and equals what --json prints; combine refuses a missing and a repeated shard.
+// (5) combine refuses, naming merge_times.csv and its line, a record with more merges than N0 - 1
+//     (one with N0 + 2 indexed the lifetimes beyond their table: a segmentation fault).
 // Figures are switched off (NVS_FIGURE_SCRIPTS points at a folder without scripts) to keep this fast.
 #include "cli_sandbox.hpp"
 #include "coarsen1d/simulate.hpp"
@@ -239,4 +241,22 @@ TEST_CASE("coarsen1d CLI: a realisation the solver gives up on is recorded and l
   CHECK(nlohmann::json::parse(combined.out).at("failed_realisations") == failed);
   CHECK(read_text(box.dir / "combined" / "tau_N.csv") == read_text(box.dir / "whole" / "tau_N.csv"));
   CHECK(read_text(box.dir / "combined" / "slope_counts.csv") == read_text(box.dir / "whole" / "slope_counts.csv"));
+}
+
+TEST_CASE("coarsen1d CLI: combine refuses a merge_times.csv record with more merges than N0 - 1", "[coarsen1d][cli][input]") {
+  Sandbox box;
+  const fs::path shard0 = box.dir / "shard0", shard1 = box.dir / "shard1";
+  for (const auto& [shard, dir] : {std::pair{"0/2", shard0}, std::pair{"1/2", shard1}}) {
+    REQUIRE(box.nvs("coarsen1d ensemble --runs 4 --heaps 5 --seed 1 --threads 1 --shard " + std::string(shard) +
+                    " --out " + quoted(dir)).status == 0);
+  }
+  const auto merges = shard0 / "merge_times.csv";
+  std::string text = read_text(merges);
+  const auto first_record = text.find('\n') + 1;
+  REQUIRE(text.compare(first_record, 4, "0,4,") == 0);  // realisation 0, all 4 merges of 5 heaps
+  // Seven merges of five heaps: the seventh's lifetime was stored at N = -1.
+  text.replace(first_record, text.find('\n', first_record) - first_record, "0,7,0.1,0.2,0.3,0.4,0.5,0.6,0.7");
+  box.write("shard0/merge_times.csv", text);
+  require_input_error(box.nvs("coarsen1d combine " + quoted(shard0) + " " + quoted(shard1) + " --out " + quoted(box.dir / "combined")),
+                      {merges.string() + ":2", "7 merges, but 5 heaps merge at most 4 times"});
 }
