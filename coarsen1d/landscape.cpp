@@ -7,6 +7,16 @@
 
 namespace nvs::coarsen1d {
 
+namespace {
+
+// The slope model divides by (l^2 + r^2)(l + r): beyond these lengths that cube overflows (the
+// flux then reads 0, the heap freezes, or NaN stops the integrator) or loses its precision. The
+// model is scale-free, so a landscape outside them is rescaled, not refused for its physics.
+constexpr double shortest_slope_length = 1e-100;
+constexpr double longest_slope_length = 1e100;
+
+}  // namespace
+
 double Landscape::total_length() const {
   double total = 0.0;
   for (std::size_t i = 0; i < l.size(); ++i) total += l[i] + r[i];
@@ -38,6 +48,11 @@ void validate_landscape(const Landscape& landscape, Boundary boundary, const std
       if (!std::isfinite(value) || value <= 0.0) {
         throw InputError(source + ": heap " + std::to_string(i) + " has " + name + " = " + format_double(value) +
                          " (slope lengths must be positive and finite)");
+      }
+      if (value < shortest_slope_length || value > longest_slope_length) {
+        throw InputError(source + ": heap " + std::to_string(i) + " has " + name + " = " + format_double(value) +
+                         " (slope lengths must lie in [1e-100, 1e100], where the model's cubes of them are exact to "
+                         "rounding; rescale the landscape)");
       }
     }
   }

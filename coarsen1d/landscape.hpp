@@ -38,8 +38,8 @@ struct Profile {
 };
 Profile reconstruct_profile(const Landscape& landscape, double tan_alpha);
 
-// Checks lengths positive and finite and, on the ring, sum l = sum r (the landscape must close);
-// throws InputError naming `source` and the offending heap or the two sums.
+// Checks lengths positive, finite and in [1e-100, 1e100] and, on the ring, sum l = sum r (the
+// landscape must close); throws InputError naming `source` and the offending heap or the two sums.
 void validate_landscape(const Landscape& landscape, Boundary boundary, const std::string& source);
 
 std::string to_string(Boundary boundary);

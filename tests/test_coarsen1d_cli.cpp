@@ -1,7 +1,7 @@
 // The `nvs coarsen1d` command line (issue 2, "Command-line contract"; SPEC.md section 3), run as a
 // separate process (NVS_BINARY) on files in a fresh temporary folder:
 // (1) bad input: missing --init file, wrong header, negative / zero / NaN slope length, unknown
-//     integrator, --heaps 0, --runs 0, malformed --fit-range, unknown option, and a ring --init file
+//     integrator, a length beyond 1e100, --heaps 0, --runs 0, malformed --fit-range, unknown option, and a ring --init file
 //     whose sums of l and r differ: exit status 2 and a stderr message naming the offending file and
 //     line, or option and value (and, for the ring, both sums);
 // (2) `nvs --help` and `nvs coarsen1d --help` exit 0 and name the module and its verbs;
@@ -64,6 +64,11 @@ TEST_CASE("coarsen1d CLI: bad input exits 2 and names the value", "[coarsen1d][c
   SECTION("NaN length") {
     const fs::path file = box.write("nan.csv", "l,r\n0.5,0.5\nnan,0.5\n");
     require_input_error(box.nvs("coarsen1d run --bc walls --init " + quoted(file)), {file.string() + ":3", "nan"});
+  }
+  SECTION("a length whose cube overflows") {
+    // It froze its heap (the flux read 0) or, larger, stopped the integrator on NaN (exit 3).
+    const fs::path file = box.write("huge.csv", "l,r\n0.5,0.5\n1e200,0.5\n");
+    require_input_error(box.nvs("coarsen1d run --bc walls --init " + quoted(file)), {file.string(), "heap 1 has l = 1e+200"});
   }
   SECTION("unknown integrator") {
     require_input_error(box.nvs("coarsen1d run --init " + good_init + " --integrator foo"), {"--integrator", "foo"});
