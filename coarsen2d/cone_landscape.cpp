@@ -10,6 +10,15 @@
 
 namespace nvs::coarsen2d {
 
+namespace {
+
+// CGAL's Apollonius graph squares the weights h / tan(alpha): past about 1e154 that overflows, and
+// an infinite weight sent its exact predicates into a loop that never ended (h = 1e308). The model
+// is scale-free (heights in units of the box), so a landscape above this is rescaled.
+constexpr double highest_cone = 1e100;
+
+}  // namespace
+
 BoxBoundary parse_box_boundary(std::string_view text, std::string_view option) {
   if (text == "walls") return BoxBoundary::walls;
   if (text == "periodic") return BoxBoundary::periodic;
@@ -54,6 +63,9 @@ void validate_cones(const std::vector<Cone>& cones, const ConeModel& model, std:
                        ") lies outside the box [0, " + format_double(model.L) + "]^2");
     }
     if (c.h <= 0.0) throw InputError(place(i) + ": h = " + format_double(c.h) + ": heights must be positive");
+    if (c.h > highest_cone) {
+      throw InputError(place(i) + ": h = " + format_double(c.h) + ": heights must be at most 1e100 (rescale the landscape)");
+    }
     const auto [it, inserted] = seen.emplace(std::pair{c.x, c.y}, i);
     if (!inserted) {
       throw InputError(place(i) + ": apex (" + format_double(c.x) + ", " + format_double(c.y) +

@@ -38,7 +38,8 @@ double into_box(double coordinate, const ConeModel& model);
 double separation(double a, double b, const ConeModel& model);
 
 // InputError naming the value (and `where`, e.g. file:line) unless L, tan(alpha) and C are positive
-// and finite, every apex lies in the box, every height is finite, and no two apexes coincide.
+// and finite, every apex lies in the box, every height is positive and at most 1e100, and no two
+// apexes coincide.
 void validate_model(const ConeModel& model, std::string_view where);
 void validate_cones(const std::vector<Cone>& cones, const ConeModel& model, std::string_view where,
                     const std::vector<int>& line_numbers = {});

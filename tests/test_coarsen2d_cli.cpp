@@ -8,7 +8,8 @@
 // (3b) `run --snapshots`: the heaps at N0, N0/2, N0/4, N0/8, and cell polygons that tile the box;
 // (3c) `work-precision`: both tables, errors falling with the tolerances, the reference checked;
 // (4) bad input exits 2 naming the file and line or the option: a wrong header, an apex outside the
-//     box, duplicate apexes, a non-positive or NaN height, a bad --bc, a grid with a non-square N0.
+//     box, duplicate apexes, a non-positive or NaN height, one above 1e100, a bad --bc, a grid with
+//     a non-square N0.
 #include "cli_sandbox.hpp"
 #include "coarsen2d/cell_integrals.hpp"
 
@@ -165,6 +166,11 @@ TEST_CASE("coarsen2d CLI: bad input exits 2 and names the value", "[coarsen2d][c
   {
     const auto [o, file] = cells("nan.csv", "x,y,h\n0.5,nan,0.1\n");
     require_input_error(o, {file + ":2"});
+  }
+  {
+    // Its Apollonius weight h / tan(alpha) was infinite: CGAL's predicates never returned.
+    const auto [o, file] = cells("towering.csv", "x,y,h\n0.2,0.2,0.06\n0.7,0.25,1e308\n");
+    require_input_error(o, {file + ":3", "h = 1e+308"});
   }
   require_input_error(box.nvs("coarsen2d cells --init " + quoted(box.dir / "absent.csv")), {"absent.csv"});
   require_input_error(box.nvs("coarsen2d run --heaps 10 --seed 1"), {"--heaps = 10", "perfect square"});
