@@ -18,6 +18,9 @@ namespace {
 
 // Self-weight bending keeps the Navier terms above this fraction of the first (slopes to ~1e-6).
 constexpr double bending_relative_cutoff = 1e-6;
+// Finer steps than this per contact resolve nothing more, and a run of them would not end
+// (steps_per_contact = 1e18 gave 10^17 steps for 20 microseconds).
+constexpr double max_steps_per_contact = 1e6;
 
 std::string where(const Scene& s) { return s.source.empty() ? std::string("scene") : s.source.string(); }
 
@@ -114,6 +117,10 @@ DerivedParameters derive_parameters(const Scene& s, const Particles& p) {
     throw InputError(where(s) + ": time step " + format_double(d.time_step) + " s exceeds the stable limit " +
                      format_double(d.stable_time_step) + " s (2 / omega of the stiffest contact, k_n = " +
                      format_double(d.contact.k_n) + " N/m)");
+  }
+  if (d.time_step < d.contact_time / max_steps_per_contact) {
+    throw InputError(where(s) + ": time step " + format_double(d.time_step) + " s divides the contact time " +
+                     format_double(d.contact_time) + " s into more than 1e6 steps (steps_per_contact or time_step)");
   }
   d.skin = s.skin_fraction * d.mean_diameter;
   return d;

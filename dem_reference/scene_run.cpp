@@ -63,6 +63,11 @@ SceneRunReport run_scene(const Scene& scene, const SceneRunOptions& options) {
   if (options.restart) restore_checkpoint(*options.restart, *sim, options.gas_on_restart);
   const double dt = report.parameters.time_step;
   const double t_end = options.t_end.value_or(scene.t_end);
+  // llround is undefined past long long; no run of this many steps would end anyway.
+  if (!(t_end / dt <= 1e15)) {
+    throw InputError(scene.source.string() + ": t_end = " + format_double(t_end) + " s is more than 1e15 steps of " +
+                     format_double(dt) + " s");
+  }
   const long long last_step = std::llround(t_end / dt);
   const long long first_step = sim->state().steps;
   if (last_step < first_step) {

@@ -202,6 +202,9 @@ TEST_CASE("dem: bad scenes exit 2 naming the file, line and key", "[dem][cli][in
                                               std::string("[[particle]]\nposition = [2e-2, 5e-3, 5e-3]\ndiameter = 1e-3\n")),
                       {"outside.toml", "particle 0", "outside the box"});
   require_input_error(run("dt.toml", "t_end = 1.0\ntime_step = 1e-3\n" + particle), {"dt.toml", "time step 0.001", "stable limit"});
+  // A run of 1e17 steps for its 20 microseconds (bench/fuzz's timeout).
+  require_input_error(run("fine.toml", "t_end = 2e-5\nsteps_per_contact = 1e18\n" + particle), {"fine.toml", "more than 1e6 steps"});
+  require_input_error(run("long.toml", "t_end = 1e300\n" + particle), {"long.toml", "more than 1e15 steps"});
   require_input_error(box.nvs("dem run " + quoted(box.dir / "nowhere.toml") + " --out " + quoted(box.dir / "out")),
                       {"nowhere.toml", "no such file"});
   require_input_error(run("typo_table.toml", "t_end = 1.0\n[materal]\ne_n = 0.5\n" + particle), {"typo_table.toml:2", "'materal'"});
