@@ -31,6 +31,17 @@ inline void report(bool json, const nlohmann::json& result, const std::string& t
 
 inline void require_positive(double value, const std::string& option) { require_positive_finite(value, option); }
 
+// `ensemble --resume DIR` reads its experiment from DIR: only how to run it (--threads, --json) may
+// be given with it.
+inline void require_only_run_options(const CLI::App& verb, const std::string& resume_dir) {
+  for (const CLI::Option* option : verb.get_options()) {
+    const std::string name = option->get_name();
+    if (option->count() > 0 && name != "--resume" && name != "--threads" && name != "--json" && name != "--help") {
+      throw InputError(name + ": not with --resume (the experiment is read from " + resume_dir + "/partial/journal.json)");
+    }
+  }
+}
+
 inline void require_non_negative(double value, const std::string& option) {
   if (!std::isfinite(value) || value < 0.0) {
     throw InputError(option + " = " + format_double(value) + ": must be non-negative and finite");

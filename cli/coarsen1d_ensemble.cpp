@@ -66,13 +66,7 @@ void add_ensemble_commands(CLI::App& group) {
   verb->add_flag("--json", o->json, "print summary.json on stdout");
   verb->callback([o, verb] {
     if (!o->resume.empty()) {
-      // The experiment is the journal's: only how to run it may be given again.
-      for (const CLI::Option* option : verb->get_options()) {
-        const std::string name = option->get_name();
-        if (option->count() > 0 && name != "--resume" && name != "--threads" && name != "--json" && name != "--help") {
-          throw InputError(name + ": not with --resume (the experiment is read from " + o->resume + "/partial/journal.json)");
-        }
-      }
+      require_only_run_options(*verb, o->resume);
       BatchJournal journal = BatchJournal::resume(o->resume);
       EnsembleSpec spec = ensemble_spec(journal.experiment(), o->resume + "/partial/journal.json");
       spec.threads = o->threads;

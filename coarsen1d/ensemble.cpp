@@ -98,23 +98,15 @@ EnsembleData run_ensemble(const EnsembleSpec& spec, BatchJournal* journal) {
   std::vector<SlopeCounts> batch_counts;
   std::vector<std::unique_ptr<std::mutex>> batch_locks;
   if (journal) {
-    batch_counts.assign(journal->batches(), SlopeCounts());
-    for (std::size_t b = 0; b < journal->batches(); ++b) {
-      batch_locks.push_back(std::make_unique<std::mutex>());
-      if (!journal->done(b)) {
-        batch_counts[b].assign(levels, {});
-        for (std::size_t slot = journal->first_slot(b); slot < journal->end_slot(b); ++slot) to_run.push_back(slot);
-        continue;
-      }
-      EnsembleData batch = read_ensemble_raw(journal->folder(b));
-      if (ensemble_description(batch.spec) != ensemble_description(spec) || batch.records.size() != journal->end_slot(b) - journal->first_slot(b)) {
-        throw InputError(journal->folder(b).string() + ": not a batch of this ensemble");
-      }
-      for (std::size_t slot = journal->first_slot(b); slot < journal->end_slot(b); ++slot) {
-        data.records[slot] = std::move(batch.records[slot - journal->first_slot(b)]);
-      }
-      add_counts(batch.slope_counts);
-    }
+    batch_counts.resize(journal->batches());  // each filled while its batch is under way, and freed when it is written
+    for (std::size_t b = 0; b < journal->batches(); ++b) batch_locks.push_back(std::make_unique<std::mutex>());
+    to_run = journal->slots_to_run(read_ensemble_raw, [](const EnsembleData& d) { return ensemble_description(d.spec); },
+                                   [&](std::size_t b, EnsembleData& batch) {
+                                     for (std::size_t slot = journal->first_slot(b); slot < journal->end_slot(b); ++slot) {
+                                       data.records[slot] = std::move(batch.records[slot - journal->first_slot(b)]);
+                                     }
+                                     add_counts(batch.slope_counts);
+                                   });
   } else {
     for (std::size_t slot = 0; slot < indices.size(); ++slot) to_run.push_back(slot);
   }
@@ -150,6 +142,7 @@ EnsembleData run_ensemble(const EnsembleSpec& spec, BatchJournal* journal) {
     const std::size_t b = journal->batch_of(slot);
     if (counted) {
       const std::lock_guard<std::mutex> hold(*batch_locks[b]);
+      if (batch_counts[b].empty()) batch_counts[b].assign(levels, {});
       for (std::size_t n = 0; n < levels; ++n) {
         for (std::size_t bin = 0; bin <= slope_bins; ++bin) batch_counts[b][n][bin] += own[n][bin];
       }
@@ -159,7 +152,8 @@ EnsembleData run_ensemble(const EnsembleSpec& spec, BatchJournal* journal) {
     batch.spec = spec;
     batch.records.assign(data.records.begin() + static_cast<std::ptrdiff_t>(journal->first_slot(b)),
                          data.records.begin() + static_cast<std::ptrdiff_t>(journal->end_slot(b)));
-    batch.slope_counts = std::move(batch_counts[b]);
+    batch.slope_counts.swap(batch_counts[b]);
+    if (batch.slope_counts.empty()) batch.slope_counts.assign(levels, {});  // every realisation of the batch failed
     journal->write_batch(b, [&](const std::filesystem::path& folder) { write_ensemble_raw(batch, folder); });
     const std::lock_guard<std::mutex> hold(total_lock);
     add_counts(batch.slope_counts);

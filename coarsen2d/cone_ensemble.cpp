@@ -59,20 +59,14 @@ EnsembleData run_ensemble(const EnsembleSpec& spec, BatchJournal* journal) {
   for (std::uint64_t k : shard_realisations(spec.runs, spec.shard_index, spec.shard_count)) data.records.push_back({k, {}, 0, 0, ""});
   // The slots still to run; a journal's finished batches are read back instead.
   std::vector<std::size_t> to_run;
-  for (std::size_t b = 0; journal && b < journal->batches(); ++b) {
-    if (!journal->done(b)) {
-      for (std::size_t slot = journal->first_slot(b); slot < journal->end_slot(b); ++slot) to_run.push_back(slot);
-      continue;
-    }
-    EnsembleData batch = read_ensemble_raw(journal->folder(b));
-    if (ensemble_description(batch.spec) != ensemble_description(spec) || batch.records.size() != journal->end_slot(b) - journal->first_slot(b)) {
-      throw InputError(journal->folder(b).string() + ": not a batch of this ensemble");
-    }
-    for (std::size_t slot = journal->first_slot(b); slot < journal->end_slot(b); ++slot) {
-      data.records[slot] = std::move(batch.records[slot - journal->first_slot(b)]);
-    }
-  }
-  if (!journal) {
+  if (journal) {
+    to_run = journal->slots_to_run(read_ensemble_raw, [](const EnsembleData& d) { return ensemble_description(d.spec); },
+                                   [&](std::size_t b, EnsembleData& batch) {
+                                     for (std::size_t slot = journal->first_slot(b); slot < journal->end_slot(b); ++slot) {
+                                       data.records[slot] = std::move(batch.records[slot - journal->first_slot(b)]);
+                                     }
+                                   });
+  } else {
     for (std::size_t slot = 0; slot < data.records.size(); ++slot) to_run.push_back(slot);
   }
   Progress progress("coarsen2d ensemble", to_run.size());

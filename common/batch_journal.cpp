@@ -75,4 +75,8 @@ void BatchJournal::write_batch(std::size_t batch, const std::function<void(const
 
 void BatchJournal::remove() const { std::filesystem::remove_all(partial_); }
 
+void BatchJournal::throw_foreign_batch(std::size_t batch) const {
+  throw InputError(folder(batch).string() + ": not a batch of this ensemble (another experiment, or another number of realisations)");
+}
+
 }  // namespace nvs

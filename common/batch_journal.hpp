@@ -41,8 +41,29 @@ class BatchJournal {
   // Removes DIR/partial (once the run's own outputs are written).
   void remove() const;
 
+  // The slots of the unfinished batches, in order; each finished batch's records are read by
+  // `read(folder)` (the model's raw-record reader) and handed to `take(first_slot, records)`.
+  // InputError naming the folder when a batch holds another experiment or another count.
+  template <class Read, class Description, class Take>
+  std::vector<std::size_t> slots_to_run(const Read& read, const Description& experiment_of, const Take& take) const {
+    std::vector<std::size_t> slots;
+    for (std::size_t b = 0; b < batches(); ++b) {
+      if (!done(b)) {
+        for (std::size_t slot = first_slot(b); slot < end_slot(b); ++slot) slots.push_back(slot);
+        continue;
+      }
+      auto batch = read(folder(b));
+      if (experiment_of(batch) != experiment_ || batch.records.size() != end_slot(b) - first_slot(b)) {
+        throw_foreign_batch(b);
+      }
+      take(b, batch);
+    }
+    return slots;
+  }
+
  private:
   BatchJournal(std::filesystem::path partial, nlohmann::json experiment, std::size_t slots, std::size_t batch_size);
+  [[noreturn]] void throw_foreign_batch(std::size_t batch) const;
   std::filesystem::path partial_;
   nlohmann::json experiment_;
   std::size_t slots_ = 0, batch_size_ = 1;
