@@ -59,22 +59,31 @@ Particles place_particles(const Scene& s) {
   }
   if (s.fill) {
     const FillSpec& f = *s.fill;
-    auto stream = realisation_stream(f.seed, 0);
-    const auto diameters = polydisperse_diameters(f.count, f.diameter, f.diameter_sd, f.clip_sigma, stream);
-    const double d_max = *std::max_element(diameters.begin(), diameters.end());
-    const Vec3 a{std::max(f.spacing.x, d_max), std::max(f.spacing.y, d_max), std::max(f.spacing.z, d_max)};
     // Sites that fit, forgiving the rounding of a region given as a whole number of spacings.
     constexpr double rounding = 1e-9;
     const auto sites = [&](double lo, double hi, double step) {
       return static_cast<std::size_t>(std::floor((hi - lo) / step + rounding));
     };
-    const std::size_t nx = sites(f.lower.x, f.upper.x, a.x), ny = sites(f.lower.y, f.upper.y, a.y),
-                      nz = sites(f.lower.z, f.upper.z, a.z);
-    if (nx * ny * nz < f.count) {
-      throw InputError(where(s) + ": [fill] region " + vec_text(f.lower) + ".." + vec_text(f.upper) + " holds " +
-                       std::to_string(nx * ny * nz) + " lattice sites of spacing " + vec_text(a) + ", not count = " +
-                       std::to_string(f.count));
-    }
+    const auto require_sites = [&](const Vec3& a) {
+      const std::size_t nx = sites(f.lower.x, f.upper.x, a.x), ny = sites(f.lower.y, f.upper.y, a.y),
+                        nz = sites(f.lower.z, f.upper.z, a.z);
+      if (nx * ny * nz < f.count) {
+        throw InputError(where(s) + ": [fill] region " + vec_text(f.lower) + ".." + vec_text(f.upper) + " holds " +
+                         std::to_string(nx * ny * nz) + " lattice sites of spacing " + vec_text(a) + ", not count = " +
+                         std::to_string(f.count));
+      }
+    };
+    // The spacing and the smallest diameter the clipped spread allows bound the sites from above:
+    // a count beyond them is refused before its diameters are drawn (2^32 would not fit in memory).
+    const double least_diameter = f.diameter - f.clip_sigma * f.diameter_sd;
+    const Vec3 least{std::max(f.spacing.x, least_diameter), std::max(f.spacing.y, least_diameter), std::max(f.spacing.z, least_diameter)};
+    if (least.x > 0.0 && least.y > 0.0 && least.z > 0.0) require_sites(least);
+    auto stream = realisation_stream(f.seed, 0);
+    const auto diameters = polydisperse_diameters(f.count, f.diameter, f.diameter_sd, f.clip_sigma, stream);
+    const double d_max = *std::max_element(diameters.begin(), diameters.end());
+    const Vec3 a{std::max(f.spacing.x, d_max), std::max(f.spacing.y, d_max), std::max(f.spacing.z, d_max)};
+    require_sites(a);
+    const std::size_t nx = sites(f.lower.x, f.upper.x, a.x), ny = sites(f.lower.y, f.upper.y, a.y);
     for (std::size_t k = 0; k < f.count; ++k) {
       const std::size_t ix = k % nx, iy = (k / nx) % ny, iz = k / (nx * ny);
       auto jitter = [&](double step) { return 0.5 * (step - diameters[k]) * f.jitter * (2.0 * uniform_open01(stream) - 1.0); };

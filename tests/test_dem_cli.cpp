@@ -211,3 +211,14 @@ TEST_CASE("dem: bad scenes exit 2 naming the file, line and key", "[dem][cli][in
   require_input_error(box.nvs("validate restitution --e 0"), {"e_n = 0"});
   require_input_error(box.nvs("validate chladni-gravity --particles 0"), {"--particles = 0"});
 }
+
+TEST_CASE("dem run: a [fill] count beyond its region's lattice is refused before its diameters are drawn", "[dem][cli][input]") {
+  // 2^32 beads: drawing their diameters first would ask for 32 GB (the fuzzer's find).
+  Sandbox box;
+  std::string huge = shaken_box;
+  huge.replace(huge.find("count = 300"), 11, "count = 4294967296");
+  const auto r = box.nvs("dem run " + quoted(box.write("huge.toml", huge)) + " --out " + quoted(box.dir / "out") + " --t-end 1e-5");
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Catch::Matchers::Contains("huge.toml") && Catch::Matchers::Contains("lattice sites") &&
+                        Catch::Matchers::Contains("count = 4294967296"));
+}
