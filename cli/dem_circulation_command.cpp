@@ -6,17 +6,16 @@
 // from --scene.
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
+#include "cli/shaken_run.hpp"
 #include "common/atomic_file.hpp"
 #include "common/csv_table.hpp"
 #include "common/error.hpp"
 #include "common/figures.hpp"
-#include "dem_reference/scene_file.hpp"
 #include "validation/faraday_circulation.hpp"
 
 #include <cmath>
 #include <filesystem>
 #include <memory>
-#include <numbers>
 #include <sstream>
 
 namespace nvs::cli {
@@ -30,27 +29,15 @@ struct CirculationArgs {
   bool json = false;
 };
 
-nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
 void circulation_verb(const CirculationArgs& a) {
   const std::filesystem::path run(a.run);
-  const std::filesystem::path scene_file = a.scene.empty() ? run / "scene.toml" : std::filesystem::path(a.scene);
-  if (!std::filesystem::exists(scene_file)) {
-    throw InputError(scene_file.string() + ": no scene for the run (runs written before the scene copy need --scene)");
-  }
-  const dem::Scene scene = dem::load_scene(scene_file);
-  if (!scene.box) throw InputError(scene_file.string() + ": the scene has no [box] to follow the bed in");
   validation::CirculationOptions o;
-  o.surface.frequency = scene.box->motion.omega / (2.0 * std::numbers::pi);
-  o.surface.phase = scene.box->motion.phase;
-  o.surface.x_min = scene.box->lower.x;
-  o.surface.x_max = scene.box->upper.x;
+  o.surface = shaken_run_drive(run, a.scene);
   o.surface.column_width = a.column_width;
   o.surface.criteria.prominence = a.prominence;
   o.cycles = a.cycles;
   o.bin = a.bin;
   o.surface_depth = a.surface_depth;
-  if (!(o.surface.frequency > 0.0)) throw InputError(scene_file.string() + ": the box does not shake (no cycles to follow)");
   const auto snapshots = dem::read_pvd(run / "particles.pvd");
   const validation::Circulation c = validation::faraday_circulation(snapshots, o);
 

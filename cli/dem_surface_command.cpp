@@ -5,17 +5,16 @@
 // run's own copy of its scene (RUN_DIR/scene.toml), or from --scene.
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
+#include "cli/shaken_run.hpp"
 #include "common/atomic_file.hpp"
 #include "common/csv_table.hpp"
 #include "common/error.hpp"
 #include "common/figures.hpp"
-#include "dem_reference/scene_file.hpp"
 #include "validation/faraday_surface.hpp"
 
 #include <cmath>
 #include <filesystem>
 #include <memory>
-#include <numbers>
 #include <sstream>
 
 namespace nvs::cli {
@@ -28,26 +27,13 @@ struct SurfaceArgs {
   bool json = false;
 };
 
-nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
 void surface_verb(const SurfaceArgs& a) {
   const std::filesystem::path run(a.run);
-  const std::filesystem::path scene_file = a.scene.empty() ? run / "scene.toml" : std::filesystem::path(a.scene);
-  if (!std::filesystem::exists(scene_file)) {
-    throw InputError(scene_file.string() + ": no scene for the run (runs written before the scene copy need --scene)");
-  }
-  const dem::Scene scene = dem::load_scene(scene_file);
-  if (!scene.box) throw InputError(scene_file.string() + ": the scene has no [box] to take the surface across");
-  validation::SurfaceOptions o;
-  o.frequency = scene.box->motion.omega / (2.0 * std::numbers::pi);
-  o.phase = scene.box->motion.phase;
-  o.x_min = scene.box->lower.x;
-  o.x_max = scene.box->upper.x;
+  validation::SurfaceOptions o = shaken_run_drive(run, a.scene);
   o.column_width = a.column_width;
   o.criteria.prominence = a.prominence;
   o.criteria.wall_margin = a.wall_margin;
   o.link_distance = a.link_distance;
-  if (!(o.frequency > 0.0)) throw InputError(scene_file.string() + ": the box does not shake (no cycles to take the surface at)");
   const auto cycles = validation::surface_by_cycle(dem::read_pvd(run / "particles.pvd"), o);
 
   nlohmann::json list_cycles = nlohmann::json::array(), times = nlohmann::json::array(), counts = nlohmann::json::array(),
