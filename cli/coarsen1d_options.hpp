@@ -32,7 +32,7 @@ inline void add_model_options(CLI::App* verb, ModelOptions& o, bool with_atol) {
   verb->add_option("--model", o.model, "slopes (eq. 4.4-4.5) or area (section 4.7)")->capture_default_str();
   verb->add_option("--integrator", o.integrator, "cvode-bdf, cvode-adams, arkode-erk, gsl-rk8pd or nvs-dopri5");
   verb->add_option("--rtol", o.rtol, "relative tolerance of the integrator");
-  if (with_atol) verb->add_option("--atol", o.atol, "absolute tolerance (default rtol * 1e-3 * shortest initial slope)");
+  if (with_atol) verb->add_option("--atol", o.atol, "absolute tolerance (default rtol * 1e-3 * shortest initial slope, at least machine epsilon * mean slope)");
   verb->add_option("--dist", o.dist, "initial slope distribution: uniform or normal")->capture_default_str();
   verb->add_option("--sigma", o.sigma, "normal distribution: relative width")->capture_default_str();
   verb->add_option("--bed-height", o.bed_height,

@@ -8,11 +8,13 @@
 #include "simulate.hpp"
 
 #include "common/error.hpp"
+#include "common/number_format.hpp"
 #include "model_state.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 namespace nvs::coarsen1d {
 
@@ -100,7 +102,18 @@ RunResult simulate(const Landscape& initial, const ModelParams& params, const Ru
     if (initial.r[i] > 0.0) shortest_slope = std::min(shortest_slope, initial.r[i]);
   }
   constexpr double default_atol_fraction = 1e-3;
-  const double atol = options.atol > 0.0 ? options.atol : options.rtol * default_atol_fraction * shortest_slope;
+  // Round-off floor: a slope's rate is a difference of fluxes of order C / mean (eq. 4.4-4.5), so
+  // its round-off, eps C / mean, integrated over a step h, is an error eps mean h / tau with
+  // tau = mean^2 / C. An absolute tolerance below eps mean would force steps far shorter than tau
+  // wherever a slope near zero is driven by that noise (a 1e-30 slope beside 0.1 ones took 1e7
+  // steps): such slopes are zero to the precision of the landscape.
+  const double atol_floor = std::numeric_limits<double>::epsilon() * mean_slope;
+  if (options.atol > 0.0 && options.atol < atol_floor)
+    throw InputError("absolute tolerance (--atol) " + format_double(options.atol) + " is below the round-off floor " +
+                     format_double(atol_floor) + " of this landscape (machine epsilon times its mean slope " +
+                     format_double(mean_slope) + ")");
+  const double atol = options.atol > 0.0 ? options.atol
+                                         : std::max(options.rtol * default_atol_fraction * shortest_slope, atol_floor);
   std::unique_ptr<ModelState> state =
       options.model == Model::slopes ? make_slope_model_state(initial, params, atol)
                                      : make_area_model_state(initial, params, atol, options.bed_height_fraction);

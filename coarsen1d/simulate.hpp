@@ -32,7 +32,7 @@ struct RunOptions {
   Model model = Model::slopes;
   IntegratorKind integrator = IntegratorKind::dopri5;
   double rtol = 1e-8;
-  double atol = 0.0;  // 0: rtol times 1e-3 of the shortest initial slope length
+  double atol = 0.0;  // 0: rtol times 1e-3 of the shortest initial slope length, at least eps times the mean slope
   double t_end = std::numeric_limits<double>::infinity();
   // Area model only: mean height of the initial surface above the floor, as a fraction of the
   // total length. Default: the experiment of section 4.2, 31 bead diameters of 0.5 mm in 300 mm.

@@ -25,6 +25,11 @@
 // (9) the merge bracket (root_bracket.hpp) on a function exactly zero at its upper end, and on one whose
 //     values change when evaluated again (as the area model's do), returns a point where it is not
 //     positive instead of GSL's abort on "endpoints do not straddle y=0" (which ended area ensembles).
+// (10) a slope of 1e-30 beside slopes near 0.1 (a fuzz input that hung every integrator): it decays
+//     only exponentially (f(u, v) ~ -C u / v^2) and is pushed through zero by its neighbour's flux,
+//     whose round-off is of order eps C / 0.1. The default absolute tolerance stops at the round-off
+//     floor eps x mean slope, so the run ends in a bounded number of steps, the tiny slope merging
+//     first with length conserved; an explicit tolerance below the floor is refused, naming both.
 #include "coarsen1d/initial_states.hpp"
 #include "coarsen1d/root_bracket.hpp"
 #include "coarsen1d/simulate.hpp"
@@ -381,4 +386,26 @@ TEST_CASE("the merge bracket takes an upper end on zero, and a function that cha
                         &calls};
   const double at = nvs::coarsen1d::bracket_root_from_above(changing, 0.0, 1.0, 1e-12);
   CHECK(at == 1.0);
+}
+
+TEST_CASE("a slope of 1e-30 among slopes of 0.1 merges first in a bounded number of steps", "[coarsen1d][edge]") {
+  const Landscape initial = landscape_of({0.11, 0.08, 0.10, 1e-30, 0.09, 0.07}, {0.09, 0.12, 0.10, 0.09, 0.11, 0.09});
+  // Six heaps with slopes of order 0.1 need a few hundred steps; the hang took over 1e7.
+  constexpr long step_bound = 100000;
+  for (IntegratorKind integrator : all_integrators()) DYNAMIC_SECTION(to_string(integrator)) {
+    RunOptions options = options_for(integrator, 1e-8);
+    options.t_end = 5.0;
+    const RunResult result = simulate(initial, params_for(Boundary::walls), options);
+    INFO("steps " << result.stats.steps);
+    REQUIRE(result.stats.steps < step_bound);
+    REQUIRE(!result.events.empty());
+    REQUIRE(result.events.front().heap == 3);
+    REQUIRE(result.events.front().side == Side::left);
+    REQUIRE(result.events.front().time < 1e-6);
+    require_relative(result.final_state.total_length(), initial.total_length(), length_conservation);
+  }
+  RunOptions below_floor = options_for(IntegratorKind::dopri5, 1e-8);
+  below_floor.atol = 1e-45;
+  REQUIRE_THROWS_WITH(simulate(initial, params_for(Boundary::walls), below_floor),
+                      Catch::Contains("1e-45") && Catch::Contains("round-off floor"));
 }
