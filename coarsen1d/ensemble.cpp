@@ -257,14 +257,24 @@ EnsembleData read_ensemble_raw(const std::filesystem::path& dir) {
   }
   const CsvTable counts = read_numeric_csv(dir / "slope_counts.csv", {"N", "bin", "count"});
   data.slope_counts.assign(static_cast<std::size_t>(data.spec.initial.heaps) + 1, {});
+  // Each value is checked as a double before it becomes an index or a count: the cast of a
+  // negative, fractional or huge value is undefined.
+  auto whole_below = [](double value, double limit) { return value >= 0.0 && value < limit && value == std::floor(value); };
+  constexpr double count_limit = 0x1p63;
   for (std::size_t i = 0; i < counts.rows.size(); ++i) {
-    const auto n = static_cast<std::size_t>(counts.rows[i][0]);
-    const auto b = static_cast<std::size_t>(counts.rows[i][1]);
-    if (n >= data.slope_counts.size() || b > slope_bins) {
-      throw InputError((dir / "slope_counts.csv").string() + ":" + std::to_string(counts.line_numbers[i]) +
-                       ": N or bin out of range");
+    const auto& row = counts.rows[i];
+    const std::string where = (dir / "slope_counts.csv").string() + ":" + std::to_string(counts.line_numbers[i]) + ": ";
+    if (!whole_below(row[0], static_cast<double>(data.slope_counts.size())) ||
+        !whole_below(row[1], static_cast<double>(slope_bins + 1))) {
+      throw InputError(where + "N = " + format_double(row[0]) + ", bin = " + format_double(row[1]) +
+                       " out of range (N a whole number up to " + std::to_string(data.spec.initial.heaps) +
+                       ", bin up to " + std::to_string(slope_bins) + ")");
     }
-    data.slope_counts[n][b] = static_cast<std::uint64_t>(counts.rows[i][2]);
+    if (!whole_below(row[2], count_limit)) {
+      throw InputError(where + "count " + format_double(row[2]) + " is not a whole number in [0, 2^63)");
+    }
+    data.slope_counts[static_cast<std::size_t>(row[0])][static_cast<std::size_t>(row[1])] =
+        static_cast<std::uint64_t>(row[2]);
   }
   return data;
 }

@@ -13,7 +13,9 @@
 //     1/2 joined by `combine`: byte-identical tau_N.csv and merge_times.csv; summary.json has the
 //     contract keys and equals what --json prints; combine refuses a missing and a repeated shard.
 // (5) combine refuses, naming merge_times.csv and its line, a record with more merges than N0 - 1
-//     (one with N0 + 2 indexed the lifetimes beyond their table: a segmentation fault).
+//     (one with N0 + 2 indexed the lifetimes beyond their table: a segmentation fault), and a
+//     slope_counts.csv row whose N, bin or count is negative, fractional or beyond its range (each was
+//     cast to an index before being checked).
 // Figures are switched off (NVS_FIGURE_SCRIPTS points at a folder without scripts) to keep this fast.
 #include "cli_sandbox.hpp"
 #include "coarsen1d/simulate.hpp"
@@ -264,4 +266,27 @@ TEST_CASE("coarsen1d CLI: combine refuses a merge_times.csv record with more mer
   box.write("shard0/merge_times.csv", text);
   require_input_error(box.nvs("coarsen1d combine " + quoted(shard0) + " " + quoted(shard1) + " --out " + quoted(box.dir / "combined")),
                       {merges.string() + ":2", "7 merges, but 5 heaps merge at most 4 times"});
+}
+
+TEST_CASE("coarsen1d CLI: combine refuses a slope_counts.csv row out of range, naming the file and line", "[coarsen1d][cli][input]") {
+  Sandbox box;
+  const fs::path shard0 = box.dir / "shard0", shard1 = box.dir / "shard1";
+  for (const auto& [shard, dir] : {std::pair{"0/2", shard0}, std::pair{"1/2", shard1}}) {
+    REQUIRE(box.nvs("coarsen1d ensemble --runs 4 --heaps 5 --seed 1 --threads 1 --shard " + std::string(shard) +
+                    " --out " + quoted(dir)).status == 0);
+  }
+  const auto counts = shard0 / "slope_counts.csv";
+  const std::string original = read_text(counts);
+  const auto first_row = original.find('\n') + 1;
+  const auto row_end = original.find('\n', first_row);
+  for (const std::string row : {"-1,0,1", "2.5,0,1", "6,0,1", "2,1e300,1", "2,0,-3", "2,0,1e30", "2,0,nan"}) {
+    DYNAMIC_SECTION(row) {
+      std::string text = original;
+      text.replace(first_row, row_end - first_row, row);
+      box.write("shard0/slope_counts.csv", text);
+      require_input_error(box.nvs("coarsen1d combine " + quoted(shard0) + " " + quoted(shard1) + " --out " +
+                                  quoted(box.dir / "combined")),
+                          {counts.string() + ":2"});
+    }
+  }
 }
