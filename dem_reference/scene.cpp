@@ -92,6 +92,10 @@ Particles place_particles(const Scene& s) {
                      f.lower.z + (static_cast<double>(iz) + 0.5) * a.z + jz};
       const double vx = f.velocity_sd * standard_normal(stream), vy = f.velocity_sd * standard_normal(stream),
                    vz = f.velocity_sd * standard_normal(stream);
+      if (!std::isfinite(vx) || !std::isfinite(vy) || !std::isfinite(vz)) {
+        throw InputError(where(s) + ": [fill] velocity_sd = " + format_double(f.velocity_sd) +
+                         " draws a velocity that is not finite for particle " + std::to_string(k));
+      }
       if (s.box && !inside_box(*s.box, pos, 0.5 * diameters[k])) {
         throw InputError(where(s) + ": [fill] places particle " + std::to_string(k) + " at " + vec_text(pos) +
                          " outside the box " + vec_text(s.box->lower) + ".." + vec_text(s.box->upper));

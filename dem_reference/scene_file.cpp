@@ -212,6 +212,11 @@ SinusoidalMotion read_motion(TableReader& r) {
   m.amplitude = r.vector("amplitude", Vec3{});
   m.omega = 2.0 * std::numbers::pi * r.number("frequency", 0.0, Range::non_negative);
   m.phase = r.number("phase", 0.0);
+  // Finite inputs can still give an infinite peak speed A w or acceleration A w^2.
+  const double peak_acceleration = norm(m.amplitude) * m.omega * m.omega;
+  if (!std::isfinite(peak_acceleration)) {
+    r.fail(nullptr, "amplitude", "with this frequency the peak acceleration A (2 pi f)^2 is not finite");
+  }
   return m;
 }
 
@@ -363,6 +368,12 @@ Scene load_scene(const std::filesystem::path& path) {
   s.gravity = r.vector("gravity", s.gravity);
   s.particle_contacts = r.boolean("particle_contacts", true);
   s.skin_fraction = r.number("skin_fraction", s.skin_fraction, Range::non_negative);
+  // The list's pairs grow as the cube of the cutoff, 2 r + skin: beyond one diameter a skin buys
+  // few builds and costs a list of (nearly) every pair (a skin of 1e18 diameters never finished).
+  constexpr double largest_skin_fraction = 1.0;
+  if (s.skin_fraction > largest_skin_fraction) {
+    r.fail(nullptr, "skin_fraction", format_double(s.skin_fraction) + ": must be at most 1 (of the mean diameter)");
+  }
   s.adaptive_skin = r.boolean("adaptive_skin", s.adaptive_skin);
   s.overlap_limit = r.number("overlap_limit", s.overlap_limit, Range::positive);
 

@@ -146,6 +146,7 @@ SceneRunReport run_scene(const Scene& scene, const SceneRunOptions& options) {
     const auto t0 = std::chrono::steady_clock::now();
     const auto particles_before = static_cast<double>(sim->particles().size());
     sim->advance(target - step);
+    sim->require_finite_state();
     stepping += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     particle_steps += 0.5 * (particles_before + static_cast<double>(sim->particles().size())) * static_cast<double>(target - step);
     step = target;

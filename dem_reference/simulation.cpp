@@ -1,6 +1,7 @@
 #include "dem_reference/simulation.hpp"
 
 #include "common/error.hpp"
+#include "common/number_format.hpp"
 #include "dem_reference/contact_batch.hpp"
 #include "dem_reference/rows_avx512.hpp"  // NVS_DEM_AVX512_ROWS
 
@@ -252,6 +253,7 @@ double Simulation::next_skin() const {
 
 void Simulation::rebuild_neighbours(const std::vector<std::uint8_t>* departed) {
   sync_particles();
+  require_finite_state();
   Particles& p = state_.particles;
   const double skin = next_skin();
   // Reorder by cell (cells of the largest skin, whatever this list's): the history moves with the
@@ -1050,6 +1052,22 @@ EnergyBudget Simulation::energy() const {
   e.gas_work = state_.gas_work;
   e.removed = state_.removed_energy;
   return e;
+}
+
+void Simulation::require_finite_state() const {
+  const Particles& p = state_.particles;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const bool finite = std::isfinite(p.x[i]) && std::isfinite(p.y[i]) && std::isfinite(p.z[i]) &&
+                        std::isfinite(p.vx[i]) && std::isfinite(p.vy[i]) && std::isfinite(p.vz[i]) &&
+                        std::isfinite(p.wx[i]) && std::isfinite(p.wy[i]) && std::isfinite(p.wz[i]);
+    if (finite) continue;
+    throw SolverError("bead " + std::to_string(p.id[i]) + " at t = " + format_double(state_.time) +
+                      " s: position (" + format_double(p.x[i]) + ", " + format_double(p.y[i]) + ", " +
+                      format_double(p.z[i]) + ") m, velocity (" + format_double(p.vx[i]) + ", " +
+                      format_double(p.vy[i]) + ", " + format_double(p.vz[i]) +
+                      ") m/s: the run has blown up (a speed or force the time step of " +
+                      format_double(settings_.time_step) + " s cannot resolve)");
+  }
 }
 
 }  // namespace nvs::dem

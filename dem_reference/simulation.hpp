@@ -138,6 +138,10 @@ class Simulation {
   const std::vector<PlaneWall>& walls() const { return walls_; }
   const std::optional<FlexiblePlate>& plate() const { return plate_; }
   EnergyBudget energy() const;
+  // Throws SolverError naming the first bead whose position or velocity is not finite: a run that
+  // has blown up stops before its state is written anywhere (or reaches the cell search, whose grid
+  // cannot hold an infinite extent).
+  void require_finite_state() const;
   std::size_t surface_count() const { return walls_.size() + (plate_ ? 1 : 0); }
 
  private:

@@ -222,3 +222,26 @@ TEST_CASE("dem run: a [fill] count beyond its region's lattice is refused before
   CHECK_THAT(r.err, Catch::Matchers::Contains("huge.toml") && Catch::Matchers::Contains("lattice sites") &&
                         Catch::Matchers::Contains("count = 4294967296"));
 }
+
+TEST_CASE("dem run: scenes the fuzzer found never finishing are refused, or stop saying the run blew up", "[dem][cli][input]") {
+  Sandbox box;
+  auto variant = [&](const std::string& name, const std::string& from, const std::string& to) {
+    std::string text = shaken_box;
+    text.replace(text.find(from), from.size(), to);
+    return box.nvs("dem run " + quoted(box.write(name, text)) + " --out " + quoted(box.dir / ("out-" + name)) + " --t-end 2e-5 --no-snapshots");
+  };
+  // A neighbour list of every pair, rebuilt at each step.
+  require_input_error(variant("skin.toml", "t_end = 0.004", "t_end = 0.004\nskin_fraction = 1e18"),
+                      {"skin.toml:1", "'skin_fraction'", "at most 1"});
+  // A peak acceleration of A w^2 = inf; and velocities drawn as inf.
+  require_input_error(variant("shake.toml", "amplitude = [0.0, 0.0, 0.5e-3]", "amplitude = [0.0, 0.0, 1e308]"),
+                      {"shake.toml", "'box.amplitude'", "not finite"});
+  require_input_error(variant("drawn.toml", "velocity_sd = 0.05", "velocity_sd = 1e308"),
+                      {"drawn.toml", "velocity_sd = 1e+308", "not finite"});
+  // Finite velocities of 1e200 m/s overflow within a step: the run stops (exit 3), naming the
+  // bead, instead of sending infinite positions to the cell search, which never returned.
+  const auto blown = variant("fast.toml", "velocity_sd = 0.05", "velocity_sd = 1e200");
+  CHECK(blown.status == 3);
+  CHECK_THAT(blown.err, Catch::Matchers::Contains("bead") && Catch::Matchers::Contains("blown up"));
+  CHECK_FALSE(fs::exists(box.dir / "out-fast.toml" / "checkpoint.bin"));
+}
