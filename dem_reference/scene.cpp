@@ -61,13 +61,28 @@ Particles place_particles(const Scene& s) {
     const FillSpec& f = *s.fill;
     // Sites that fit, forgiving the rounding of a region given as a whole number of spacings.
     constexpr double rounding = 1e-9;
+    // Held at count, which fills a whole axis, before the conversion (a region of 1e308 m holds more
+    // sites than any integer).
     const auto sites = [&](double lo, double hi, double step) {
-      return static_cast<std::size_t>(std::floor((hi - lo) / step + rounding));
+      const double n = std::floor((hi - lo) / step + rounding);
+      return n < static_cast<double>(f.count) ? static_cast<std::size_t>(n) : f.count;
+    };
+    // Coordinates so large that one spacing is lost to their rounding put beads on top of each other.
+    constexpr double spacing_resolution = 1e-6;
+    const auto require_resolved = [&](double lo, double hi, double step, const char* axis) {
+      if (std::abs(((lo + step) - lo) - step) > spacing_resolution * step ||
+          std::abs((hi - (hi - step)) - step) > spacing_resolution * step) {
+        throw InputError(where(s) + ": [fill] region " + vec_text(f.lower) + ".." + vec_text(f.upper) + ": its " + axis +
+                         " coordinates are too large to resolve the site spacing " + format_double(step));
+      }
     };
     const auto require_sites = [&](const Vec3& a) {
+      require_resolved(f.lower.x, f.upper.x, a.x, "x");
+      require_resolved(f.lower.y, f.upper.y, a.y, "y");
+      require_resolved(f.lower.z, f.upper.z, a.z, "z");
       const std::size_t nx = sites(f.lower.x, f.upper.x, a.x), ny = sites(f.lower.y, f.upper.y, a.y),
                         nz = sites(f.lower.z, f.upper.z, a.z);
-      if (nx * ny * nz < f.count) {
+      if (static_cast<double>(nx) * static_cast<double>(ny) * static_cast<double>(nz) < static_cast<double>(f.count)) {
         throw InputError(where(s) + ": [fill] region " + vec_text(f.lower) + ".." + vec_text(f.upper) + " holds " +
                          std::to_string(nx * ny * nz) + " lattice sites of spacing " + vec_text(a) + ", not count = " +
                          std::to_string(f.count));

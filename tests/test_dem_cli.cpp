@@ -238,6 +238,10 @@ TEST_CASE("dem run: scenes the fuzzer found never finishing are refused, or stop
                       {"shake.toml", "'box.amplitude'", "not finite"});
   require_input_error(variant("drawn.toml", "velocity_sd = 0.05", "velocity_sd = 1e308"),
                       {"drawn.toml", "velocity_sd = 1e+308", "not finite"});
+  // A region reaching y = -1e308, whose rounding put the layers of beads at one place.
+  require_input_error(variant("far.toml", "lower = [0.0, 0.0, 0.0]\nupper = [6e-3, 6e-3, 12e-3]\njitter",
+                              "lower = [0.0, -1e308, 0.0]\nupper = [6e-3, 6e-3, 12e-3]\njitter"),
+                      {"far.toml", "[fill]", "too large to resolve"});
   // Finite velocities of 1e200 m/s overflow within a step: the run stops (exit 3), naming the
   // bead, instead of sending infinite positions to the cell search, which never returned.
   const auto blown = variant("fast.toml", "velocity_sd = 0.05", "velocity_sd = 1e200");
