@@ -8,7 +8,9 @@ add_library(nvs_dem_reference
   coupling/drag_closures.cpp coupling/lattice_weights.cpp coupling/gas_coupling.cpp coupling/gas_cycle.cpp scene_gas.cpp)
 add_library(nvs::dem_reference ALIAS nvs_dem_reference)
 target_include_directories(nvs_dem_reference PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(nvs_dem_reference PUBLIC nvs::common nvs::gas PRIVATE nvs::plate_mechanics tomlplusplus::tomlplusplus nvs_warnings)
+# zlib for the checkpoints' CRC-32.
+find_package(ZLIB REQUIRED)
+target_link_libraries(nvs_dem_reference PUBLIC nvs::common nvs::gas PRIVATE nvs::plate_mechanics tomlplusplus::tomlplusplus ZLIB::ZLIB nvs_warnings)
 # The force loop is the engine's cost: built for the machine it runs on (AVX2/AVX-512 and FMA where
 # there are) unless NVS_PORTABLE is set.
 option(NVS_PORTABLE "build the DEM engine for a generic x86-64 (no -march=native)" OFF)

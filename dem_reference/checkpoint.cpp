@@ -13,6 +13,8 @@
 #include <type_traits>
 #include <vector>
 
+#include <zlib.h>
+
 namespace nvs::dem {
 
 namespace {
@@ -21,10 +23,24 @@ constexpr char magic[8] = {'N', 'V', 'S', 'D', 'E', 'M', 'C', 'K'};
 // Format 3 adds the particles removed beyond the plate's rim (count and energy); format 2, which
 // lacks them, is read as having removed none. Format 4 adds the force field (the gas): a flag, the
 // work it did, its force on each particle and its own state; a checkpoint without one restarts a
-// scene with gas from a gas at rest (the vacuum-settled bed of faraday_box_settle.toml).
-constexpr std::uint32_t format_version = 4;
+// scene with gas from a gas at rest (the vacuum-settled bed of faraday_box_settle.toml). Format 5
+// ends with the CRC-32 (zlib's) of every byte before it: a bit flipped on disk or in a copy is
+// refused as damage, whatever value it hit (the checks of check_state catch only values that
+// cannot be, not a velocity changed into one that blows the run up).
+constexpr std::uint32_t format_version = 5;
+constexpr std::uint32_t first_checksummed_format = 5;
 constexpr std::uint32_t oldest_readable_format = 2;
 constexpr double max_position = 1e100;  // m
+
+std::uint32_t checksum(const char* data, std::size_t size) {
+  uLong crc = crc32(0L, Z_NULL, 0);
+  // zlib takes lengths as uInt: a checkpoint of more than 4 GB goes in pieces.
+  constexpr std::size_t piece = 1u << 30;
+  for (std::size_t at = 0; at < size; at += piece) {
+    crc = crc32(crc, reinterpret_cast<const Bytef*>(data + at), static_cast<uInt>(std::min(piece, size - at)));
+  }
+  return static_cast<std::uint32_t>(crc);
+}
 
 class Writer {
  public:
@@ -59,6 +75,15 @@ class Reader {
   }
   [[noreturn]] void fail(const std::string& why) const { throw InputError("checkpoint " + file_ + ": " + why); }
   bool at_end() const { return at_ == bytes_.size(); }
+  // Checks the trailing CRC-32 against the bytes before it and leaves those to be read.
+  void take_checksum_trailer() {
+    std::uint32_t stored = 0;
+    if (bytes_.size() - at_ < sizeof stored) fail("truncated");
+    const std::size_t body = bytes_.size() - sizeof stored;
+    std::memcpy(&stored, bytes_.data() + body, sizeof stored);
+    if (stored != checksum(bytes_.data(), body)) fail("damaged: its CRC-32 does not match its contents");
+    bytes_.resize(body);
+  }
 
  private:
   void take(void* out, std::size_t n) {
@@ -204,6 +229,7 @@ void write_checkpoint(const std::filesystem::path& path, const Simulation& sim) 
     w.array(s.field_force);
     w.array(field->saved_state());
   }
+  w.value(checksum(w.bytes_.data(), w.bytes_.size()));
   write_file_atomically(path, w.bytes_);
 }
 
@@ -219,6 +245,7 @@ void restore_checkpoint(const std::filesystem::path& path, Simulation& sim, GasO
     r.fail("format version " + std::to_string(version) + ", expected " + std::to_string(oldest_readable_format) + " to " +
            std::to_string(format_version));
   }
+  if (version >= first_checksummed_format) r.take_checksum_trailer();
   const auto n = r.value<std::uint64_t>(), surfaces = r.value<std::uint64_t>();
   const auto dt = r.value<double>();
   if (n > sim.particles().size() || surfaces != sim.surface_count() || dt != sim.settings().time_step) {

@@ -17,6 +17,7 @@ packages=(
   libcli11-dev        # command-line parsing
   nlohmann-json3-dev  # JSON output
   libtomlplusplus-dev # scene files
+  zlib1g-dev          # CRC-32 of the DEM checkpoints
   gnuplot-nox         # figures (PNG via pngcairo, SVG)
   python3             # bench/fuzz, the fuzz of the input parsers that CI runs
 )
