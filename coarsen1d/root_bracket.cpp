@@ -4,12 +4,7 @@
 // again, has hi returned as it is.
 #include "root_bracket.hpp"
 
-#include "common/gsl_errors.hpp"
-
-#include <gsl/gsl_errno.h>
-#include <gsl/gsl_roots.h>
-
-#include <memory>
+#include "common/brent_solver.hpp"
 
 namespace nvs::coarsen1d {
 
@@ -22,19 +17,15 @@ constexpr int max_root_iterations = 200;
 double bracket_root_from_above(gsl_function& function, double lo, double hi, double width) {
   // Brent's method needs a strict change of sign: at a function exactly zero at hi the root is hi.
   if (GSL_FN_EVAL(&function, lo) <= 0.0 || GSL_FN_EVAL(&function, hi) >= 0.0) return hi;
-  std::unique_ptr<gsl_root_fsolver, decltype(&gsl_root_fsolver_free)> solver(
-      require_gsl_allocation(gsl_root_fsolver_alloc(gsl_root_fsolver_brent), "merge location: Brent root solver"),
-      &gsl_root_fsolver_free);
+  BrentSolver solver("merge location");
   // A function whose values at lo and hi change when evaluated again (the area model solves its
   // heights by Newton's method from the last ones) may no longer straddle zero: then hi is kept.
-  const int set = gsl_root_fsolver_set(solver.get(), &function, lo, hi);
-  if (set == GSL_EINVAL) return hi;
-  require_gsl_success(set, "merge location: Brent bracket");
+  if (!solver.start(function, lo, hi)) return hi;
   double best = hi;
   for (int iteration = 0; iteration < max_root_iterations; ++iteration) {
-    require_gsl_success(gsl_root_fsolver_iterate(solver.get()), "merge location: Brent iteration");
-    const double lower = gsl_root_fsolver_x_lower(solver.get());
-    const double upper = gsl_root_fsolver_x_upper(solver.get());
+    solver.iterate();
+    const double lower = solver.lower();
+    const double upper = solver.upper();
     if (GSL_FN_EVAL(&function, upper) <= 0.0) best = upper;
     if (upper - lower <= width && best == upper) break;
   }

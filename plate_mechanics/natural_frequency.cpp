@@ -1,14 +1,12 @@
 #include "plate_mechanics/natural_frequency.hpp"
 
+#include "common/brent_solver.hpp"
 #include "common/error.hpp"
-#include "common/gsl_errors.hpp"
 #include "common/number_format.hpp"
 
 #include <gsl/gsl_errno.h>
-#include <gsl/gsl_roots.h>
 
 #include <cmath>
-#include <memory>
 #include <numbers>
 #include <string>
 
@@ -83,23 +81,21 @@ AirFrequency natural_angular_frequency_in_air(const Plate& plate, int k, int l, 
   }
   const std::string what = "in-air frequency of the " + std::to_string(k) + "x" + std::to_string(l) + " mode";
   gsl_function f{&air_balance, &balance};
-  std::unique_ptr<gsl_root_fsolver, decltype(&gsl_root_fsolver_free)> solver(
-      require_gsl_allocation(gsl_root_fsolver_alloc(gsl_root_fsolver_brent), what + ": Brent root solver"),
-      &gsl_root_fsolver_free);
-  require_gsl_success(gsl_root_fsolver_set(solver.get(), &f, 0.0, upper), what + ": Brent bracket [0, " + format_double(upper) + "]");
-  const std::string iteration = what + ": Brent iteration";
+  BrentSolver solver(what);
+  if (!solver.start(f, 0.0, upper)) {
+    throw SolverError(what + ": the frequency balance does not change sign on [0, " + format_double(upper) + "]");
+  }
   int iterations = 0;
   bool converged = false;
   while (!converged && iterations < max_brent_iterations) {
     ++iterations;
-    require_gsl_success(gsl_root_fsolver_iterate(solver.get()), iteration);
-    const double lo = gsl_root_fsolver_x_lower(solver.get()), hi = gsl_root_fsolver_x_upper(solver.get());
-    converged = gsl_root_test_interval(lo, hi, 0.0, brent_rel_tol) == GSL_SUCCESS;
+    solver.iterate();
+    converged = gsl_root_test_interval(solver.lower(), solver.upper(), 0.0, brent_rel_tol) == GSL_SUCCESS;
   }
   if (!converged) {
     throw SolverError(what + ": Brent iteration did not converge in " + std::to_string(max_brent_iterations) + " iterations");
   }
-  const double u = gsl_root_fsolver_root(solver.get());
+  const double u = solver.root();
   AirFrequency result;
   result.omega = std::sqrt(u);
   result.added_mass = balance.sides * air.rho_air / std::sqrt(K2_air - u * air.rho_air / air.bulk_modulus);
