@@ -1,5 +1,5 @@
 // The horizontal acceleration of a sphere rolling on the resonating plate (thesis eq. 6.2-6.7,
-// generalised to 2D as in SPEC.md section 7), for Gamma < 1 where it never leaves the plate:
+// generalised to 2D as in docs/design.md section 7.2), for Gamma < 1 where it never leaves the plate:
 //   un-averaged (eq. 6.3-6.5):  a_x(t) = (5/7) (-(g + z_tt)) dz/dx,  a_y(t) = (5/7) (-(g + z_tt)) dz/dy,
 //     z_tt = -a omega^2 sin(omega t) X Y at the particle (the convective terms of the thesis's footnote
 //     are neglected, as there), 5/7 from the rolling sphere's rotational inertia;

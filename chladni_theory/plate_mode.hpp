@@ -1,4 +1,4 @@
-// The resonating plate of thesis chapter 6 (eq. 6.1; SPEC.md section 7):
+// The resonating plate of thesis chapter 6 (eq. 6.1; docs/design.md section 7.1):
 //     z(x, y, t) = a sin(omega t) sin(k pi x / Lx) sin(l pi y / Ly),   Gamma = a omega^2 / g,
 // given by its mode, size, frequency f = omega / (2 pi) and dimensionless acceleration Gamma (the
 // amplitude follows as a = Gamma g / omega^2). The gravity mechanism of chapter 6 needs Gamma < 1:

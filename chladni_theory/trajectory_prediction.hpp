@@ -1,5 +1,5 @@
 // Where particles released at rest on the resonating plate are after a time T (thesis Fig. 6.5):
-//   averaged: x'' = <a_x>(x, y), y'' = <a_y>(x, y) (eq. 6.6 in 2D, SPEC.md section 7);
+//   averaged: x'' = <a_x>(x, y), y'' = <a_y>(x, y) (eq. 6.6 in 2D, docs/design.md section 7.2);
 //   full:     x'' = a_x(x, y, t), y'' = a_y(x, y, t), the un-averaged small-slope eq. 6.3-6.5 with the
 //             particle's position varying within each cycle (the oscillating plate resolved).
 // Each particle is an independent 4-unknown ODE, integrated by GSL's rk8pd driver or by SUNDIALS

@@ -1,7 +1,8 @@
-// `nvs chladni ...`: the theory side of Chladni patterns (thesis chapters 5 and 6; SPEC.md section 7).
-// Verbs: field (cycle-averaged acceleration of eq. 6.6, at a point or on a grid with the Fig. 6.4
-// figure), predict (positions after a time, Fig. 6.5), numbers (Gamma, B, response time, boundary
-// layer), plate-flow (eq. 2.32-2.34), work-precision (trajectory error against cost).
+// `nvs chladni ...`: the theory side of Chladni patterns (thesis chapters 5 and 6;
+// docs/design.md section 7). Verbs: field (cycle-averaged acceleration of eq. 6.6, at a point or on a
+// grid with the Fig. 6.4 figure), predict (positions after a time, Fig. 6.5), numbers (Gamma, B,
+// response time, boundary layer), plate-flow (eq. 2.32-2.34), work-precision (trajectory error
+// against cost).
 #include "chladni_theory/averaged_acceleration.hpp"
 #include "chladni_theory/dimensionless_numbers.hpp"
 #include "chladni_theory/plate_driven_flow.hpp"

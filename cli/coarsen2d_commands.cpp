@@ -1,6 +1,7 @@
-// `nvs coarsen2d ...`: the 2D cone model of thesis section 4.8 (SPEC.md section 5). Verbs: cells (the
-// additively weighted Voronoi cells of a set of cones and the integrals that drive eq. 4.8-4.9), run
-// (one realisation and its merge events), ensemble (tau_N statistics over many), combine (merge shards).
+// `nvs coarsen2d ...`: the 2D cone model of thesis section 4.8 (docs/design.md section 5). Verbs:
+// cells (the additively weighted Voronoi cells of a set of cones and the integrals that drive eq.
+// 4.8-4.9), run (one realisation and its merge events), ensemble (tau_N statistics over many),
+// combine (merge shards).
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
 #include "coarsen2d/cell_integrals.hpp"

@@ -1,4 +1,4 @@
-// `nvs dem ...`: the reference DEM engine (thesis chapter 2; SPEC.md section 8).
+// `nvs dem ...`: the reference DEM engine (thesis chapter 2; docs/design.md section 8).
 // Verbs: run (a TOML scene to its end, with snapshots, energies and checkpoints), export-lammps (the
 // same scene as a LAMMPS input deck). A scene with a plate also gets the figures of where the beads
 // gather (plate_pattern.csv, plate_positions.csv).

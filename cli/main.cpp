@@ -1,4 +1,4 @@
-// nvs: the newtonstokes command line, `nvs <module> <verb> [options]` (SPEC.md section 3).
+// nvs: the newtonstokes command line, `nvs <module> <verb> [options]` (docs/design.md section 3).
 // Thin subcommands over the libraries. Exit status: 0 success, 2 invalid input (the message names the
 // value and where it came from), 3 solver failure (the message says where and why); `nvs reproduce`
 // ends with 1 when a row fell short.

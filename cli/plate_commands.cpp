@@ -1,7 +1,7 @@
-// `nvs plate ...`: plate mechanics of thesis chapter 6 and appendix A (SPEC.md section 6). Verbs:
-// deflection (self-weight bending anywhere on the plate, with its error bound), coefficient (the
-// dimensionless centre deflection, 0.00406 / 0.0737 for the square), frequency (omega_kl, in vacuum
-// or in air), ratio (R = d_bend / a_max), materials (the presets and their sources),
+// `nvs plate ...`: plate mechanics of thesis chapter 6 and appendix A (docs/design.md section 6).
+// Verbs: deflection (self-weight bending anywhere on the plate, with its error bound), coefficient
+// (the dimensionless centre deflection, 0.00406 / 0.0737 for the square), frequency (omega_kl, in
+// vacuum or in air), ratio (R = d_bend / a_max), materials (the presets and their sources),
 // work-precision (series error against cost).
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"

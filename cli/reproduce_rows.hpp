@@ -16,7 +16,7 @@ namespace nvs::cli::reproduce {
 // The interval a row's number must fall in; either end may be open.
 struct Band {
   std::optional<double> min, max;
-  std::string source;  // where the band comes from (thesis, SPEC, docs, an issue)
+  std::string source;  // where the band comes from (thesis, docs, an issue)
 };
 
 // Where a row's number is read. Paths may hold {row} (the row's folder in the report) and {from}

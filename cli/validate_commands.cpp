@@ -1,7 +1,7 @@
-// `nvs validate ...`: theory against simulation (SPEC.md section 2, validation/). Each case runs the
-// DEM engine on a small scene and compares with an independent value: the restitution coefficients
-// it was given, (5/7) g sin(theta) for rolling, energy conservation, and chladni_theory's prediction
-// of where beads on a resonating plate go (thesis Fig. 6.5).
+// `nvs validate ...`: theory against simulation (docs/design.md sections 2.2 and 9, validation/).
+// Each case runs the DEM engine on a small scene and compares with an independent value: the
+// restitution coefficients it was given, (5/7) g sin(theta) for rolling, energy conservation, and
+// chladni_theory's prediction of where beads on a resonating plate go (thesis Fig. 6.5).
 #include "cli/cli_support.hpp"
 #include "cli/commands.hpp"
 #include "common/atomic_file.hpp"

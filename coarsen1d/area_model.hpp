@@ -1,4 +1,4 @@
-// Area-conserving form of the 1D model (thesis section 4.7, SPEC.md section 4). Peaks move by
+// Area-conserving form of the 1D model (thesis section 4.7, docs/design.md section 4.5). Peaks move by
 // eq. 4.1, dx_i/dt = C (l_i - r_i)/(l_i^2 + r_i^2); the heights z_i are not integrated but follow
 // from the N constraints that the area under each heap between its valleys,
 //   A_i = z_i (l_i + r_i) - tan(alpha) (l_i^2 + r_i^2)/2            (section 4.4),

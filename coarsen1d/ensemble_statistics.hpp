@@ -1,4 +1,4 @@
-// Statistics of a 1D ensemble (SPEC.md section 4): the tau_N statistics shared with 2D
+// Statistics of a 1D ensemble (docs/design.md section 4.6): the tau_N statistics shared with 2D
 // (common/tau_statistics.hpp) plus the slope-length histograms of the 1D model.
 #pragma once
 

@@ -1,5 +1,5 @@
 // Estimating the mobility constant C of eq. 4.1, dx/dt = C (l - r)/(l^2 + r^2), from peak
-// trajectories, as in thesis section 4.4 and Fig. 4.6-4.7 (SPEC.md section 4, "Fitting C").
+// trajectories, as in thesis section 4.4 and Fig. 4.6-4.7 (docs/design.md section 4.7).
 //
 // Input: a long CSV table, header `t,heap,x` optionally followed by `z`, `l`, `r` (what
 // `nvs coarsen1d run --trajectory` writes), one row per heap per frame; every heap present in a

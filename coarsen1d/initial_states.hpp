@@ -1,7 +1,7 @@
-// Drawn initial landscapes (SPEC.md section 4, thesis appendix A): N0 heaps with every slope
-// length drawn independently, uniform on (0, L/N0) or normal with mean L/(2 N0) and relative width
-// sigma, truncated at zero (redrawn until positive). On the ring the l's and the r's are rescaled
-// separately to L/2 each so the landscape closes; with walls all lengths together to L.
+// Drawn initial landscapes (docs/design.md section 4.6, thesis chapter 4, appendix A): N0 heaps with
+// every slope length drawn independently, uniform on (0, L/N0) or normal with mean L/(2 N0) and
+// relative width sigma, truncated at zero (redrawn until positive). On the ring the l's and the r's
+// are rescaled separately to L/2 each so the landscape closes; with walls all lengths together to L.
 #pragma once
 
 #include "coarsen1d/landscape.hpp"

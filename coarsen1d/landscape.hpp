@@ -1,7 +1,7 @@
 // The 1D heap landscape of thesis section 4.4-4.6 in slope form: heap i (0-based, left to right)
 // has left slope length l_i and right slope length r_i, all slopes at the same angle alpha. With
 // reflecting walls an end heap whose outer slope has reached zero is a wall heap: its apex sits on
-// the wall, it is its own mirror image, and it no longer moves (SPEC.md section 4).
+// the wall, it is its own mirror image, and it no longer moves (docs/design.md section 4.3).
 #pragma once
 
 #include <cmath>

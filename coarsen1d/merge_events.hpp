@@ -1,7 +1,7 @@
-// The merge rule of SPEC.md section 4 applied to a landscape when slope `side` of heap `heap` has
-// reached zero: r_i -> 0 joins heap i to heap i+1 (l_{i+1} := l_i + l_{i+1}); l_i -> 0 joins heap i
-// to heap i-1 (r_{i-1} := r_{i-1} + r_i); on the ring the indices wrap. With walls, an end heap
-// whose outer slope reaches zero becomes a wall heap instead (event kind `wall`).
+// The merge rule of docs/design.md section 4.4 applied to a landscape when slope `side` of heap
+// `heap` has reached zero: r_i -> 0 joins heap i to heap i+1 (l_{i+1} := l_i + l_{i+1}); l_i -> 0
+// joins heap i to heap i-1 (r_{i-1} := r_{i-1} + r_i); on the ring the indices wrap. With walls, an
+// end heap whose outer slope reaches zero becomes a wall heap instead (event kind `wall`).
 #pragma once
 
 #include "coarsen1d/landscape.hpp"

@@ -1,10 +1,9 @@
-// Run driver for one realisation (SPEC.md section 4): integrate a merge interval until a slope
-// reaches zero (an integrator root), apply the events found at that instant one at a time, left to
-// right (state index order), each reported with the indices of the heaps present just before it,
-// then apply any further slope that is not positive at the same instant, and start the next
-// interval. The run ends when one heap is left on the ring, when the state is an exact fixed point
-// (every slope derivative exactly zero: equal slopes, wall heaps facing each other, C = 0), or at
-// t_end.
+// Run driver for one realisation (docs/design.md section 4.4): integrate a merge interval until a
+// slope reaches zero (an integrator root), apply the events found at that instant one at a time, left
+// to right (state index order), each reported with the indices of the heaps present just before it,
+// then apply any further slope that is not positive at the same instant, and start the next interval.
+// The run ends when one heap is left on the ring, when the state is an exact fixed point (every slope
+// derivative exactly zero: equal slopes, wall heaps facing each other, C = 0), or at t_end.
 #include "simulate.hpp"
 
 #include "common/error.hpp"

@@ -1,6 +1,6 @@
-// One realisation of the 1D coarsening model: integrate between merges, detect each merge as a
-// root of the slope lengths, apply the merge rule of SPEC.md section 4, and continue until one heap
-// is left (ring), nothing can move any more (walls, or an exactly stationary state) or t_end.
+// One realisation of the 1D coarsening model: integrate between merges, detect each merge as a root
+// of the slope lengths, apply the merge rule of docs/design.md section 4.4, and continue until one
+// heap is left (ring), nothing can move any more (walls, or an exactly stationary state) or t_end.
 #pragma once
 
 #include "coarsen1d/integrator.hpp"

@@ -1,8 +1,8 @@
 // Which cones can share a cell boundary: the Apollonius graph (the dual of the additively weighted
 // Voronoi diagram) of the apexes with weights w_i = h_i / tan(alpha), built by CGAL's
-// Apollonius_graph_2 with exact predicates (SPEC.md section 5). Cone i is highest at p exactly when
-// |p - c_i| - w_i < |p - c_j| - w_j for all j, so its cell is its Apollonius cell; a site inside
-// another's disk (a cone entirely under another) is hidden and has no cell.
+// Apollonius_graph_2 with exact predicates (docs/design.md section 5.1). Cone i is highest at p
+// exactly when |p - c_i| - w_i < |p - c_j| - w_j for all j, so its cell is its Apollonius cell; a
+// site inside another's disk (a cone entirely under another) is hidden and has no cell.
 #pragma once
 
 #include <vector>

@@ -1,5 +1,6 @@
-// The boundary of one cone's cell seen from its apex (SPEC.md section 5, thesis appendix B). Every
-// piece of boundary has, along the ray p = c_i + rho (cos theta, sin theta), the form
+// The boundary of one cone's cell seen from its apex (docs/design.md section 5.1, thesis chapter 4,
+// appendix B). Every piece of boundary has, along the ray p = c_i + rho (cos theta, sin theta),
+// the form
 //     rho(theta) = P / (Q cos(theta - phi) + R)   where the denominator is positive,
 // a conic with a focus at the apex:
 //   neighbour j:  P = (|d|^2 - delta^2) / 2, Q = |d|, R = delta, phi = angle of d,

@@ -1,5 +1,6 @@
-// The integrals over each cone's cell that drive the 2D model (thesis eq. 4.8-4.9; SPEC.md section 5),
-// in polar coordinates about the apex, over the arcs of cell_boundary.hpp:
+// The integrals over each cone's cell that drive the 2D model (thesis eq. 4.8-4.9;
+// docs/design.md sections 5.2 and 5.3), in polar coordinates about the apex, over the arcs of
+// cell_boundary.hpp:
 //     area = int r_v^2 / 2,  Ic = int r_v^2 cos,  Is = int r_v^2 sin,  I3 = int r_v^3,
 //     volume   = int (h r_v^2 / 2 - tan(alpha) r_v^3 / 3)            (signed: below the floor counts negative),
 //     material = the same with r_v capped at w = h / tan(alpha)     (what lies above the floor z = 0),

@@ -1,4 +1,4 @@
-// One realisation of the 2D coarsening model (thesis section 4.8; SPEC.md section 5):
+// One realisation of the 2D coarsening model (thesis section 4.8; docs/design.md section 5):
 //   apexes move by eq. 4.8-4.9, dx_i/dt = -C Ic_i / I3_i, dy_i/dt = -C Is_i / I3_i;
 //   heights follow from each heap's material, held fixed between events (volume_constraint.hpp),
 //   by one of two methods (measured in docs/coarsen2d.md):
@@ -18,8 +18,9 @@
 //     the merge time recorded is extrapolated to the meeting at the closing speed, and the lower heap
 //     joins the higher (materials summed, the higher's apex kept);
 //   - squeeze: rarely, a heap squeezed by several neighbours reaches a state where no heights hold
-//     every material before any apex meets (the constraint ends, SPEC.md section 5); it then joins
-//     the neighbour it is closest to being hidden under, at the last solvable state (counted apart);
+//     every material before any apex meets (the constraint ends, docs/design.md section 5.4); it
+//     then joins the neighbour it is closest to being hidden under, at the last solvable state
+//     (counted apart);
 //   - wall: an apex reaches a reflecting wall. A heap there is one with its mirror image, so its
 //     normal velocity is zero from then on (it may slide along the wall); a heap in a corner is fixed,
 //     and a run whose heaps are all in corners is static and ends.

@@ -1,7 +1,7 @@
-// The 2D heap landscape of thesis section 4.8 (SPEC.md section 5): heaps are cones of equal slope
-// tan(alpha), apex (x_i, y_i), height h_i, surface z_i(p) = h_i - tan(alpha) |p - c_i|, in the box
-// [0, L]^2 with reflecting walls (the box edge cuts the cells) or periodic images. The landscape is
-// the upper envelope; a cone's weight w_i = h_i / tan(alpha) is its base radius.
+// The 2D heap landscape of thesis section 4.8 (docs/design.md section 5.1): heaps are cones of equal
+// slope tan(alpha), apex (x_i, y_i), height h_i, surface z_i(p) = h_i - tan(alpha) |p - c_i|, in the
+// box [0, L]^2 with reflecting walls (the box edge cuts the cells) or periodic images. The landscape
+// is the upper envelope; a cone's weight w_i = h_i / tan(alpha) is its base radius.
 #pragma once
 
 #include <cmath>

@@ -1,5 +1,6 @@
-// Initial states of the 2D model (thesis section 4.8; SPEC.md section 5), drawn from realisation k's
-// own stream of the seed (common/random_streams), so any realisation is reproducible alone:
+// Initial states of the 2D model (thesis section 4.8; docs/design.md section 5.5), drawn from
+// realisation k's own stream of the seed (common/random_streams), so any realisation is reproducible
+// alone:
 //   grid:   n x n heaps (N0 = n^2, a perfect square), the thesis's perturbed grid: along each row the
 //           gaps between apexes (and to the walls, halved) are uniform in (0.5, 1.5) L/n, rescaled to
 //           fill the box; likewise along each column for y;

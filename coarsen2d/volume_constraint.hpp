@@ -1,10 +1,10 @@
-// Heights from the heaps' material (SPEC.md section 5): between merges each heap keeps its material
-// M_i (the part of its cone above the floor, cell_integrals.hpp), so for given apex positions the
-// heights solve the N equations M_i(x, y, h) = M_i^0. Newton's method on them uses the sparse
-// Jacobian dM_i/dh_j (neighbours only; column sums are the areas above the floor, so it is well posed
-// while every heap has a cell), factorised by SuiteSparse KLU (klu_factorisation.hpp). The first evaluation
-// costs O(N log N) for the cells; each Newton step then recomputes only the cells around the heaps it
-// moves (updated_cells), plus the sparse factorisation.
+// Heights from the heaps' material (docs/design.md section 5.3): between merges each heap keeps its
+// material M_i (the part of its cone above the floor, cell_integrals.hpp), so for given apex
+// positions the heights solve the N equations M_i(x, y, h) = M_i^0. Newton's method on them uses the
+// sparse Jacobian dM_i/dh_j (neighbours only; column sums are the areas above the floor, so it is
+// well posed while every heap has a cell), factorised by SuiteSparse KLU (klu_factorisation.hpp). The
+// first evaluation costs O(N log N) for the cells; each Newton step then recomputes only the cells
+// around the heaps it moves (updated_cells), plus the sparse factorisation.
 //
 // The same constraint differentiated in time (index reduction) gives the heights' rates from the
 // apexes' velocities: sum_j dM_i/dh_j dh_j/dt = -sum_k dM_i/dc_k . dc_k/dt, and linearised at a

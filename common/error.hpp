@@ -1,4 +1,4 @@
-// Error kinds shared by every module (SPEC.md section 3).
+// Error kinds shared by every module (docs/design.md section 3.5).
 //   InputError  -> exit status 2: a value the user gave is invalid; the message names it and its source.
 //   SolverError -> exit status 3: a solver could not meet its contract; the message says where and why.
 #pragma once

@@ -1,5 +1,6 @@
 // Progress of long runs on stderr (runs done, rate, time left), only when stderr is a terminal, so
-// logs and pipes stay quiet (SPEC.md section 3). Thread-safe; reports at most a few times a second.
+// logs and pipes stay quiet (docs/design.md section 3.2). Thread-safe; reports at most a few times a
+// second.
 #pragma once
 
 #include <atomic>

@@ -1,7 +1,7 @@
-// Per-realisation random streams (SPEC.md section 3): realisation k of an ensemble draws only from
-// the stream derived from (seed, k), so results do not depend on thread count or process split.
-// The 64-bit state of mt19937_64 is seeded from a SplitMix64 mix of seed and k (Steele, Lea and
-// Flood 2014), which decorrelates neighbouring k.
+// Per-realisation random streams (docs/design.md section 3.3): realisation k of an ensemble draws
+// only from the stream derived from (seed, k), so results do not depend on thread count or process
+// split. The 64-bit state of mt19937_64 is seeded from a SplitMix64 mix of seed and k (Steele, Lea
+// and Flood 2014), which decorrelates neighbouring k.
 #pragma once
 
 #include <cstdint>

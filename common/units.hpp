@@ -1,4 +1,4 @@
-// Physical constants shared by every module, in SI units (SPEC.md section 3).
+// Physical constants shared by every module, in SI units (docs/design.md section 3.1).
 #pragma once
 
 namespace nvs {

@@ -1,5 +1,5 @@
-// Contact parameters from restitution coefficients (thesis section 2.3.1; SPEC.md section 8), by the
-// convention of the Twente discrete particle model (Deen et al. 2007):
+// Contact parameters from restitution coefficients (thesis section 2.3.1; docs/design.md
+// section 8.2), by the convention of the Twente discrete particle model (Deen et al. 2007):
 //     eta_n = 2 sqrt(m_eff k_n) beta(e_n),              beta(e) = -ln e / sqrt(pi^2 + ln^2 e),
 //     k_t   = (2/7) k_n (pi^2 + ln^2 e_t) / (pi^2 + ln^2 e_n),
 //     eta_t = 2 sqrt((2/7) m_eff k_t) beta(e_t).

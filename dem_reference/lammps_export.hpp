@@ -2,9 +2,9 @@
 // against LAMMPS: atom_style sphere, pair gran/hooke/history and fix wall/gran hooke/history with
 // the same k_n, k_t, mu and time step, a data file with the particles (the scene's placement, or the
 // state of a checkpoint), fix nve/sphere and gravity.
-//   - LAMMPS's damping is m_eff gamma times the velocity; ours is 2 beta sqrt(m_eff k) (SPEC.md
-//     section 8). They agree for a given m_eff; the deck uses the m_eff of two mean particles (and of
-//     one for the walls), exact for a monodisperse scene. The notes say so.
+//   - LAMMPS's damping is m_eff gamma times the velocity; ours is 2 beta sqrt(m_eff k)
+//     (docs/design.md section 8.2). They agree for a given m_eff; the deck uses the m_eff of two mean
+//     particles (and of one for the walls), exact for a monodisperse scene. The notes say so.
 //   - A box moving as a whole is exported in its own frame when the scene asks for it (gravity
 //     magnitude an equal-style variable g - a_box(t), walls fixed), otherwise the floor and lid
 //     wiggle along z (LAMMPS's wiggle moves a wall along its own normal only).

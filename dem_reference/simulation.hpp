@@ -1,4 +1,4 @@
-// The soft-sphere DEM engine (thesis chapter 2, sections 2.2-2.3; SPEC.md section 8).
+// The soft-sphere DEM engine (thesis chapter 2, sections 2.2-2.3; docs/design.md section 8).
 // Solves Newton's and Euler's equations for every sphere (eq. 2.1-2.4) under gravity and the contact
 // forces of eq. 2.5-2.7 with other spheres, flat walls and an analytic flexible plate, by velocity
 // Verlet (kick-drift-kick) with a fixed step:

@@ -1,5 +1,5 @@
 // Static deflection of a simply supported rectangular plate [0, a] x [0, b] under a uniform load p
-// (thesis appendix A, eq. 6.14-6.22; SPEC.md section 6):
+// (thesis chapter 6, appendix A, eq. 6.14-6.22; docs/design.md section 6.1):
 //     T lap w - D lap^2 w + p = 0,   w = lap w = 0 on the rim,
 // whose Navier solution is the double sine series over odd m, n
 //     w(x, y) = sum 16 p / (pi^2 m n) sin(alpha_m x) sin(beta_n y) / g(alpha_m^2 + beta_n^2),

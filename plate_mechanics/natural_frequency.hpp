@@ -8,12 +8,12 @@
 // Brent solver. Above that bound the sqrt turns imaginary: the mode radiates sound and has no
 // real added mass (a SolverError says so).
 //
-// The wavenumber question (SPEC.md section 6). The mode's spatial wavenumber is |grad phase| with
-// lap w = -K^2 w, i.e. K = pi sqrt(k^2 / a^2 + l^2 / b^2) = pi sqrt(k^2 + l^2) / L on a square.
-// The thesis writes k_kl = 2 pi sqrt(k^2 + l^2) / L, twice that (it would be right if k and l
-// counted whole wavelengths). `mode` (the default) uses K; `thesis` uses 2 K, to reproduce the text.
-// eq. 6.10 is the one-sided (fluid half-space) added mass; a membrane with air on both faces has
-// `sides` = 2. docs/plate_mechanics.md gives the numbers.
+// The wavenumber question (docs/design.md section 6.4). The mode's spatial wavenumber is |grad phase|
+// with lap w = -K^2 w, i.e. K = pi sqrt(k^2 / a^2 + l^2 / b^2) = pi sqrt(k^2 + l^2) / L on a square.
+// The thesis writes k_kl = 2 pi sqrt(k^2 + l^2) / L, twice that (it would be right if k and l counted
+// whole wavelengths). `mode` (the default) uses K; `thesis` uses 2 K, to reproduce the text. eq. 6.10
+// is the one-sided (fluid half-space) added mass; a membrane with air on both faces has `sides` = 2.
+// docs/plate_chladni.md gives the numbers.
 #pragma once
 
 #include "plate_mechanics/plate.hpp"

@@ -1,4 +1,4 @@
-// Chladni theory (issue 4; thesis chapters 5 and 6; SPEC.md section 7), each result against an
+// Chladni theory (issue 4; thesis chapters 5 and 6; docs/design.md section 7), each result against an
 // independent value:
 // (1) the Fig. 6.4 field (2x2 mode, Gamma = 0.91): zero on nodal lines and at anti-nodes, directed
 //     towards the anti-node everywhere inside a quarter;

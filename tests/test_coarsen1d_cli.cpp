@@ -1,5 +1,5 @@
-// The `nvs coarsen1d` command line (issue 2, "Command-line contract"; SPEC.md section 3), run as a
-// separate process (NVS_BINARY) on files in a fresh temporary folder:
+// The `nvs coarsen1d` command line (issue 2, "Command-line contract"; docs/design.md section 3), run
+// as a separate process (NVS_BINARY) on files in a fresh temporary folder:
 // (1) bad input: missing --init file, wrong header, negative / zero / NaN slope length, unknown
 //     integrator, a length beyond 1e100, --heaps 0, --runs 0, malformed --fit-range, unknown option, and a ring --init file
 //     whose sums of l and r differ: exit status 2 and a stderr message naming the offending file and

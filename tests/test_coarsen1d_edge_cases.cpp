@@ -1,11 +1,11 @@
-// Stiff and extreme cases of the 1D slope model (nvs::coarsen1d::simulate, SPEC.md section 4), each
-// against an independent expectation, with every integrator where the case allows (L = 1, C = 1
+// Stiff and extreme cases of the 1D slope model (nvs::coarsen1d::simulate, docs/design.md section 4),
+// each against an independent expectation, with every integrator where the case allows (L = 1, C = 1
 // unless stated):
 // (1) all slopes equal (ring and walls, N = 5): f(u, u) = 0 exactly, so no event and the final state
 //     equals the initial one bit for bit at t_end = 10. A 1e-10 perturbation of one slope (ring N = 4,
 //     walls N = 5) must merge: linearising eq. 4.4-4.5 about slopes a gives growth rates of at most
 //     C / a^2, so the first event comes no earlier than half the linear estimate (a^2/C) ln(a/eps)
-//     and, per SPEC.md, no later than 3 x 0.4 L^2/C.
+//     and, per docs/design.md section 4.2, no later than 3 x 0.4 L^2/C.
 // (2) N = 1: on the ring stationary (f(l, r) - f(l, r) = 0). Between walls with l0 != r0: exactly one
 //     wall event on the shorter slope at the analytic time of dl/dt = C (2l - L)/(l^2 + (L - l)^2):
 //     with u0 = 2 l0 - L, t = [(L^2 - u0^2)/2 + L^2 ln(L/|u0|)] / (4C); 1e-8 relative at rtol 1e-10.
@@ -20,7 +20,8 @@
 //     (long before any other heap could move), the run finishes, total length conserved to 1e-12.
 // (7) drawn ring landscapes (normal sigma = 0.01 with N0 = 100 and uniform N0 = 10,000 with the
 //     default integrator, uniform N0 = 500 with every integrator): one heap left after N0 - 1 merges,
-//     one heap fewer at each, total length conserved to 1e-12 relative (SPEC.md, issue 2).
+//     one heap fewer at each, total length conserved to 1e-12 relative (docs/design.md section 4.2,
+//     issue 2).
 // (8) t_end = 1e6, far beyond the last event: the same events as without t_end, t_final = t_end.
 // (9) the merge bracket (root_bracket.hpp) on a function exactly zero at its upper end, and on one whose
 //     values change when evaluated again (as the area model's do), returns a point where it is not

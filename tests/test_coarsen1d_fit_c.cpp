@@ -84,7 +84,7 @@ std::string exact_table(const std::vector<Box>& boxes, double dt, int frames, do
 }
 
 // Initial landscape of 8 heaps with unequal slopes; on the ring the l's and r's are rescaled to L/2
-// each so the landscape closes, with walls all lengths together to L (SPEC.md section 4).
+// each so the landscape closes, with walls all lengths together to L (docs/design.md section 4.6).
 Landscape eight_heaps(Boundary boundary) {
   Landscape s;
   s.l = {0.9, 1.6, 0.7, 1.3, 1.1, 0.6, 1.5, 1.0};

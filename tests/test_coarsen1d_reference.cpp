@@ -53,7 +53,7 @@ double total_length(const Landscape& landscape) {
   return total;
 }
 
-// Ring: dimensionless, C = 1 and L = 1 with sum l = sum r = L/2 separately (SPEC.md section 4).
+// Ring: dimensionless, C = 1 and L = 1, with sum l = sum r = L/2 each (docs/design.md section 4.6).
 // Walls: the experiment of section 4.2, C = 0.2e-3 m^2/s and L = 0.3 m, all lengths rescaled together.
 Case make_case(std::string name, std::vector<double> l, std::vector<double> r, Boundary boundary) {
   const bool ring = boundary == Boundary::periodic;

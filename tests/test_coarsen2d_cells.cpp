@@ -1,5 +1,5 @@
-// Cells of the 2D cone model (issue 3; thesis section 4.8, appendix B; SPEC.md section 5), each
-// against an independent value:
+// Cells of the 2D cone model (issue 3; thesis section 4.8, chapter 4 appendix B;
+// docs/design.md section 5), each against an independent value:
 // (1) 2, 3 and 7 cones placed by hand (some capped by the floor, one hidden): every cell integral
 //     against the brute-force ray-casting reference (tests/reference/cone_cells_reference) to 1e-8
 //     relative; areas summing to the box area and volumes to the volume under the envelope (the

@@ -1,4 +1,4 @@
-// Dynamics of the 2D cone model (issue 3; thesis section 4.8; SPEC.md section 5):
+// Dynamics of the 2D cone model (issue 3; thesis section 4.8; docs/design.md section 5):
 // (1) a small heap approaching a larger one merges at an apex meeting: the merge time recorded at
 //     merge distances 1e-3 L and 1e-4 L agrees to 1e-5 relative (the extrapolation to the meeting is
 //     second order), the heights agree at the meeting, and the material is conserved;

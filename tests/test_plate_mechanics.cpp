@@ -1,5 +1,5 @@
-// Plate mechanics (issue 4; thesis chapter 6 and appendix A; SPEC.md section 6), each result against
-// an independent value:
+// Plate mechanics (issue 4; thesis chapter 6 and its appendix A; docs/design.md section 6), each
+// result against an independent value:
 // (1) the thesis's numbers: centre coefficients 0.00406 and 0.0737, f_22 = 50 Hz for the 1 mm steel
 //     plate of 0.62 m, R = 25.3 / 1.58 (plate 2x2 / 1x1) and 5.82 / 1.45 (membrane);
 // (2) the plate series against Timoshenko's single (Levy) series for the centre of a rectangle
@@ -180,7 +180,7 @@ TEST_CASE("plate: R by direct evaluation; the 10 um mylar membrane in air", "[pl
   }
   // Thesis footnote: R < 1 for the 2x2 mode of a 0.62 m, 10 um mylar membrane in air. It holds with
   // the mode's wavenumber pi sqrt(k^2 + l^2) / L, for any tension well below acoustic coincidence,
-  // and fails with the thesis's 2 pi sqrt(k^2 + l^2) / L (docs/plate_mechanics.md).
+  // and fails with the thesis's 2 pi sqrt(k^2 + l^2) / L (docs/plate_chladni.md).
   AirLoading air;
   for (double T : {1.0, 10.0, 100.0}) {
     INFO("T = " << T);

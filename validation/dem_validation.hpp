@@ -1,5 +1,6 @@
-// Validation of the DEM engine against theory (thesis section 2.3 and chapter 6; SPEC.md section 8),
-// each case a small scene built here and run by the engine exactly as `nvs dem run` would:
+// Validation of the DEM engine against theory (thesis section 2.3 and chapter 6;
+// docs/design.md sections 8 and 9), each case a small scene built here and run by the engine exactly
+// as `nvs dem run` would:
 //   restitution      head-on impacts, particle-particle and particle-wall, against the input e_n;
 //                    an oblique sticking impact against e_t
 //   rolling          a sphere rolling down an incline against a = (5/7) g sin(theta)

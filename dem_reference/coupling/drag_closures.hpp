@@ -6,8 +6,8 @@
 //   ergun-wen-yu      eq. 2.9: Wen & Yu above eps = 0.8, Ergun below
 //   beetstra          eq. 2.10 (Beetstra, van der Hoef & Kuipers 2007, monodisperse)
 // Both bed closures are eps F_B, F_B the drag normalised by the Stokes drag on the superficial slip
-// velocity (SPEC.md section 8, docs/gas.md), so with the momentum equation's -eps grad p a fixed
-// bed obeys Ergun's equation exactly under ergun-wen-yu below eps = 0.8.
+// velocity (docs/design.md section 8.5, docs/gas.md), so with the momentum equation's -eps grad p a
+// fixed bed obeys Ergun's equation exactly under ergun-wen-yu below eps = 0.8.
 #pragma once
 
 #include <string>

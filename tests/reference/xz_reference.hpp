@@ -1,7 +1,8 @@
 // Independent reference for the 1D coarsening model, for tests only: it integrates the PEAK form of
-// the model (thesis eq. 4.1-4.3, valley formula with the sign corrected as in SPEC.md section 4)
-// instead of the slope form eq. 4.4-4.5 that the library integrates, with its own GSL odeiv2
-// driver and its own merge-time location. It shares nothing with coarsen1d but the input types.
+// the model (thesis eq. 4.1-4.3, valley formula with the sign corrected as in
+// docs/design.md section 4.1) instead of the slope form eq. 4.4-4.5 that the library integrates, with
+// its own GSL odeiv2 driver and its own merge-time location. It shares nothing with coarsen1d but the
+// input types.
 #pragma once
 
 #include "coarsen1d/landscape.hpp"
