@@ -23,17 +23,17 @@ namespace {
 
 double tan_deg(double a) { return std::tan(a * std::numbers::pi / 180.0); }
 
-// Beads at random x along [0, width], each topped at surface(x) (one at the top, one below).
+constexpr double bead_radius = 0.25e-3;
+
+// Stacks of touching beads at random x along [0, width], each from the floor up to surface(x).
 template <class Surface>
-Particles bed_under(const Surface& surface, double width, int beads, unsigned seed) {
-  constexpr double radius = 0.25e-3;
+Particles bed_under(const Surface& surface, double width, int stacks, unsigned seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> along(0.0, width);
   Particles p;
-  for (int k = 0; k < beads; ++k) {
+  for (int k = 0; k < stacks; ++k) {
     const double x = along(rng), top = surface(x);
-    p.add({x, 1e-3, top - radius}, {}, {}, radius, 2500.0);
-    p.add({x, 1e-3, 0.5 * (top - radius)}, {}, {}, radius, 2500.0);
+    for (double z = top - bead_radius; z >= bead_radius; z -= 2.0 * bead_radius) p.add({x, 1e-3, z}, {}, {}, bead_radius, 2500.0);
   }
   return p;
 }
@@ -50,7 +50,7 @@ TEST_CASE("bed surface: two heaps on a floor layer, their peaks and flank angles
   auto surface = [&](double x) {
     return layer + std::max({0.0, heap(x, 0.030, 8e-3, 15.0, 20.0), heap(x, 0.072, 6e-3, 18.0, 18.0)});
   };
-  const Particles p = bed_under(surface, 0.1, 20000, 3);
+  const Particles p = bed_under(surface, 0.1, 4000, 3);
   const auto top = validation::surface_heights(p, 0.0, 0.1, 0.5e-3);
   REQUIRE(top.size() == 200);
   const auto s = validation::find_heaps(top, 0.0, 0.5e-3, {});
@@ -66,10 +66,25 @@ TEST_CASE("bed surface: two heaps on a floor layer, their peaks and flank angles
   CHECK(s.heaps[1].left_columns >= 10);
 }
 
+TEST_CASE("bed surface: beads thrown up off the bed are not its surface", "[validation][surface]") {
+  // A flat 8 mm bed with, over every fifth column, a bead 3 mm above it (a bed shaken in vacuum
+  // throws its top beads up); and one bead resting on the bed, which is.
+  Particles p = bed_under([](double) { return 8e-3; }, 0.1, 4000, 5);
+  for (int c = 0; c < 100; c += 5) p.add({(c + 0.5) * 1e-3, 1e-3, 8e-3 + 3e-3 + bead_radius}, {}, {}, bead_radius, 2500.0);
+  p.add({50.5e-3, 1e-3, 8e-3 + bead_radius}, {}, {}, bead_radius, 2500.0);
+  const auto top = validation::surface_heights(p, 0.0, 0.1, 1e-3);
+  REQUIRE(top.size() == 100);
+  for (std::size_t c = 0; c < top.size(); ++c) {
+    INFO("column " << c);
+    CHECK(top[c] == Approx(c == 50 ? 8e-3 + 2.0 * bead_radius : 8e-3).margin(1e-9));
+  }
+  CHECK(validation::find_heaps(top, 0.0, 1e-3, {}).heaps.empty());
+}
+
 TEST_CASE("bed surface: a flat bed's bumps are no heaps, and its roughness is their RMS", "[validation][surface]") {
   // A 10 mm bed with a bump of 1 mm (under the 2 mm prominence) every 10 mm.
   auto surface = [](double x) { return 10e-3 + 1e-3 * std::pow(std::sin(std::numbers::pi * x / 0.01), 2); };
-  const Particles p = bed_under(surface, 0.1, 20000, 4);
+  const Particles p = bed_under(surface, 0.1, 4000, 4);
   const auto top = validation::surface_heights(p, 0.0, 0.1, 1e-3);
   const auto s = validation::find_heaps(top, 0.0, 1e-3, {});
   CHECK(s.heaps.empty());
@@ -93,7 +108,7 @@ Particles two_heaps(double x2, unsigned seed) {
   auto heap = [](double x, double peak_x, double peak_h, double slope_deg) {
     return peak_h - tan_deg(slope_deg) * std::abs(x - peak_x);
   };
-  return bed_under([&](double x) { return 3e-3 + std::max({0.0, heap(x, 0.030, 8e-3, 18.0), heap(x, x2, 6e-3, 18.0)}); }, 0.1, 20000,
+  return bed_under([&](double x) { return 3e-3 + std::max({0.0, heap(x, 0.030, 8e-3, 18.0), heap(x, x2, 6e-3, 18.0)}); }, 0.1, 4000,
                    seed);
 }
 
@@ -124,7 +139,7 @@ frequency = 10.0
   }
   const auto read = nvs::dem::read_pvd(box.dir / "particles.pvd");
   REQUIRE(read.size() == 4);
-  CHECK(nvs::dem::read_vtp_snapshot(read[0].file).position.size() == 40000);
+  CHECK(nvs::dem::read_vtp_snapshot(read[0].file).position.size() == two_heaps(0.070, 10).size());
   const auto r = box.nvs("dem surface " + quoted(box.dir) + " --json --peaks " + quoted(box.dir / "peaks.csv") + " --out " +
                          quoted(box.dir / "surface"));
   INFO(r.err);

@@ -37,10 +37,26 @@ std::vector<double> surface_heights(std::size_t n, const double* x, const double
                      std::to_string(column_width) + " m must be non-empty and positive");
   }
   const auto columns = static_cast<std::size_t>(std::ceil((x_max - x_min) / column_width));
-  std::vector<double> top(columns, 0.0);
+  // The beads of each column, lowest bottom first; a bead whose bottom lies more than the largest
+  // bead diameter above the column's top so far is airborne (splashed off a bed in vacuum, a few
+  // millimetres up, while the rest lies on the floor) and ends the bed there.
+  std::vector<std::vector<std::size_t>> members(columns);
+  double largest_radius = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const auto c = static_cast<std::size_t>(std::clamp((x[i] - x_min) / column_width, 0.0, static_cast<double>(columns - 1)));
-    top[c] = std::max(top[c], z[i] + radius[i]);
+    members[c].push_back(i);
+    largest_radius = std::max(largest_radius, radius[i]);
+  }
+  const double largest_gap = 2.0 * largest_radius;
+  std::vector<double> top(columns, 0.0);
+  for (std::size_t c = 0; c < columns; ++c) {
+    auto& beads = members[c];
+    std::sort(beads.begin(), beads.end(), [&](std::size_t a, std::size_t b) { return z[a] - radius[a] < z[b] - radius[b]; });
+    for (std::size_t k = 0; k < beads.size(); ++k) {
+      const std::size_t i = beads[k];
+      if (k > 0 && z[i] - radius[i] > top[c] + largest_gap) break;
+      top[c] = std::max(top[c], z[i] + radius[i]);
+    }
   }
   return top;
 }

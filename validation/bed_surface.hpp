@@ -1,6 +1,9 @@
 // The top surface of a quasi-2D granular bed along x and the heaps on it (thesis chapter 3, the
 // Faraday heap; section 3.4, the angle of repose). The surface is the height of the highest bead
-// top in each column of a given width across the box. A heap is a maximum of that profile that
+// top in each column of a given width across the box that belongs to the bed: going up from the
+// column's lowest bead, a bead whose bottom lies more than the largest bead diameter above the
+// tops below it is airborne, and it and all above it are left out (in vacuum a shaken bed throws
+// beads millimetres up, which made every column's highest bead a heap of its own). A heap is a maximum of that profile that
 // stands out by at least `prominence` from the lowest point between it and the nearest higher
 // maximum (or the wall) on either side: a topographic prominence, so the bumps of a flat bed's
 // roughness are not heaps. Each flank of a heap, from its foot (the lowest point on that side,
@@ -17,8 +20,8 @@
 namespace nvs::validation {
 
 // Columns of `column_width` from x_min (the last may end beyond x_max): the highest z + r of the
-// particles whose centre lies in each (those beyond the ends count in the end columns); 0 where
-// there are none.
+// bed's particles whose centre lies in each (those beyond the ends count in the end columns; the
+// airborne ones above a gap of more than the largest diameter do not); 0 where there are none.
 std::vector<double> surface_heights(const dem::Particles& particles, double x_min, double x_max, double column_width);
 // The same for n particles given by their centres' x and z and their radii.
 std::vector<double> surface_heights(std::size_t n, const double* x, const double* z, const double* radius, double x_min, double x_max,
