@@ -5,8 +5,9 @@
 #include "coarsen1d/ensemble_defaults.hpp"
 #include "coarsen1d/ensemble_statistics.hpp"
 #include "common/atomic_file.hpp"
+#include "common/combine_shards.hpp"
+#include "common/ensemble_runner.hpp"
 
-#include <algorithm>
 #include <charconv>
 #include <memory>
 #include <sstream>
@@ -68,10 +69,10 @@ void add_ensemble_commands(CLI::App& group) {
     if (!o->resume.empty()) {
       require_only_run_options(*verb, o->resume);
       BatchJournal journal = BatchJournal::resume(o->resume);
-      EnsembleSpec spec = ensemble_spec(journal.experiment(), o->resume + "/partial/journal.json");
+      EnsembleSpec spec = ensemble_spec<LandscapeEnsemble>(journal.experiment(), o->resume + "/partial/journal.json");
       spec.threads = o->threads;
-      const EnsembleData data = run_ensemble(spec, &journal);
-      write_ensemble_raw(data, o->resume);
+      const EnsembleData data = run_ensemble<LandscapeEnsemble>(spec, &journal);
+      write_ensemble_raw<LandscapeEnsemble>(data, o->resume);
       const nlohmann::json summary = write_ensemble_statistics(data, o->resume, tolerance_basis(spec.run));
       journal.remove();
       report(o->json, summary, summary_text(summary));
@@ -101,10 +102,9 @@ void add_ensemble_commands(CLI::App& group) {
     spec.fit_min = fit_min;
     spec.fit_max = fit_max;
     ensure_directory(o->out, "--out");
-    const auto slots = static_cast<std::size_t>(std::max(0, (spec.runs - spec.shard_index + spec.shard_count - 1) / spec.shard_count));
-    BatchJournal journal = BatchJournal::start(o->out, ensemble_description(spec), slots);
-    const EnsembleData data = run_ensemble(spec, &journal);
-    write_ensemble_raw(data, o->out);
+    BatchJournal journal = start_journal<LandscapeEnsemble>(o->out, spec);
+    const EnsembleData data = run_ensemble<LandscapeEnsemble>(spec, &journal);
+    write_ensemble_raw<LandscapeEnsemble>(data, o->out);
     const nlohmann::json summary = write_ensemble_statistics(data, o->out, tolerance_basis(spec.run));
     journal.remove();
     report(o->json, summary, summary_text(summary));
@@ -122,9 +122,9 @@ void add_ensemble_commands(CLI::App& group) {
   combine->add_flag("--json", c->json, "print summary.json on stdout");
   combine->callback([c] {
     std::vector<std::filesystem::path> dirs(c->dirs.begin(), c->dirs.end());
-    const EnsembleData data = combine_shards(dirs);
+    const EnsembleData data = combine_shards<LandscapeEnsemble>(dirs);
     ensure_directory(c->out, "--out");
-    write_ensemble_raw(data, c->out);
+    write_ensemble_raw<LandscapeEnsemble>(data, c->out);
     const nlohmann::json summary = write_ensemble_statistics(data, c->out, tolerance_basis(data.spec.run));
     report(c->json, summary, summary_text(summary));
   });

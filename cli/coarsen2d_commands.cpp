@@ -10,11 +10,12 @@
 #include "coarsen2d/initial_cones.hpp"
 #include "coarsen2d/snapshots.hpp"
 #include "common/atomic_file.hpp"
+#include "common/combine_shards.hpp"
 #include "common/csv_table.hpp"
+#include "common/ensemble_runner.hpp"
 #include "common/figures.hpp"
 #include "common/number_format.hpp"
 
-#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -195,7 +196,7 @@ std::string summary_text(const nlohmann::json& summary) {
 // An ensemble's raw records, statistics and figures into `dir`, and with shard 0 the top views of
 // its realisation 0 (as thesis Fig. 4.12 e-h); returns the summary.
 nlohmann::json write_ensemble_outputs(const EnsembleData& data, const std::filesystem::path& dir) {
-  write_ensemble_raw(data, dir);
+  write_ensemble_raw<ConeEnsemble>(data, dir);
   const nlohmann::json summary = write_ensemble_statistics(data, dir);
   const EnsembleSpec& spec = data.spec;
   if (spec.shard_index == 0) {
@@ -236,9 +237,9 @@ void add_ensemble(CLI::App& group) {
     if (!o->resume.empty()) {
       require_only_run_options(*verb, o->resume);
       BatchJournal journal = BatchJournal::resume(o->resume);
-      EnsembleSpec spec = ensemble_spec(journal.experiment(), std::filesystem::path(o->resume) / "partial" / "journal.json");
+      EnsembleSpec spec = ensemble_spec<ConeEnsemble>(journal.experiment(), std::filesystem::path(o->resume) / "partial" / "journal.json");
       spec.threads = o->spec.threads;
-      const EnsembleData data = run_ensemble(spec, &journal);
+      const EnsembleData data = run_ensemble<ConeEnsemble>(spec, &journal);
       const nlohmann::json summary = write_ensemble_outputs(data, o->resume);
       journal.remove();
       report(o->json, summary, summary_text(summary));
@@ -262,9 +263,8 @@ void add_ensemble(CLI::App& group) {
     }
     initial_cones(spec.heaps, spec.layout, spec.seed, 0, spec.model);  // checks N0 before the long run
     ensure_directory(o->out, "--out");
-    const auto slots = static_cast<std::size_t>(std::max(0, (spec.runs - spec.shard_index + spec.shard_count - 1) / spec.shard_count));
-    BatchJournal journal = BatchJournal::start(o->out, ensemble_description(spec), slots);
-    const EnsembleData data = run_ensemble(spec, &journal);
+    BatchJournal journal = start_journal<ConeEnsemble>(o->out, spec);
+    const EnsembleData data = run_ensemble<ConeEnsemble>(spec, &journal);
     const nlohmann::json summary = write_ensemble_outputs(data, o->out);
     journal.remove();
     report(o->json, summary, summary_text(summary));
@@ -284,9 +284,9 @@ void add_combine(CLI::App& group) {
   verb->add_flag("--json", o->json, "print summary.json on stdout");
   verb->callback([o] {
     std::vector<std::filesystem::path> dirs(o->dirs.begin(), o->dirs.end());
-    const EnsembleData data = combine_shards(dirs);
+    const EnsembleData data = combine_shards<ConeEnsemble>(dirs);
     ensure_directory(o->out, "--out");
-    write_ensemble_raw(data, o->out);
+    write_ensemble_raw<ConeEnsemble>(data, o->out);
     const nlohmann::json summary = write_ensemble_statistics(data, o->out);
     for (const auto& dir : dirs) {
       if (!std::filesystem::exists(dir / "snapshot_heaps.csv")) continue;

@@ -1,13 +1,16 @@
 // Monte-Carlo ensembles of the 1D model for tau_N, the mean lifetime of the N-heap state (thesis
 // section 4.5, Fig. 4.8-4.9, 4.14-4.15). Realisation k starts from the landscape drawn from stream
-// (seed, k) and records its merge times; a shard I/K computes realisations I, I+K, ... The raw
-// records (merge_times.csv, slope_counts.csv, ensemble.json) are what `combine` reads, so the
-// statistics of combined shards are computed from exactly the numbers an unsharded run uses.
+// (seed, k) and records its merge times, and the slope lengths after each merge are tallied. The
+// model as the ensemble machinery shared with coarsen2d runs it (common/ensemble_model.hpp):
+// nvs::run_ensemble<LandscapeEnsemble> runs a shard, nvs::write_ensemble_raw / read_ensemble_raw
+// keep its raw records (merge_times.csv, ensemble.json and the 1D model's own slope_counts.csv) and
+// nvs::combine_shards merges shards, so the statistics of combined shards are computed from exactly
+// the numbers an unsharded run uses.
 #pragma once
 
 #include "coarsen1d/initial_states.hpp"
 #include "coarsen1d/simulate.hpp"
-#include "common/batch_journal.hpp"
+#include "common/ensemble_model.hpp"
 
 #include <array>
 #include <cstdint>
@@ -37,33 +40,24 @@ inline constexpr int slope_bins = 48;
 inline constexpr double slope_bin_width = 0.025;
 using SlopeCounts = std::vector<std::array<std::uint64_t, slope_bins + 1>>;  // indexed by N
 
-struct RealisationRecord {
-  std::uint64_t index = 0;
-  std::vector<double> merge_times;  // time of the k-th merge (N0 - k + 1 -> N0 - k heaps), in order
-  std::string failure;              // why the solver stopped early (the realisation is then left out of every statistic)
+using RealisationRecord = nvs::RealisationRecord;
+
+struct EnsembleData : EnsembleRecords<EnsembleSpec, RealisationRecord> {
+  SlopeCounts slope_counts;  // summed over realisations, size N0 + 1
 };
 
-struct EnsembleData {
-  EnsembleSpec spec;
-  std::vector<RealisationRecord> records;  // sorted by realisation index
-  SlopeCounts slope_counts;                // summed over realisations, size N0 + 1
-  double wall_time_s = 0.0;                // compute time (summed over shards after combine)
+struct LandscapeEnsemble : EnsembleTypes<EnsembleData> {
+  static constexpr const char* progress_label = "coarsen1d ensemble";
+  static nlohmann::json description(const EnsembleSpec& spec);
+  static EnsembleSpec spec(const nlohmann::json& description, const std::filesystem::path& source);
+  static MergeTimesLayout<RealisationRecord> merge_times_layout(const EnsembleSpec& spec);
+  static void run_realisation(const EnsembleSpec& spec, RealisationRecord& record, EnsembleData& tallies);
+  // The tallies: the slope counts, in slope_counts.csv (N,bin,count).
+  static void zero_tallies(EnsembleData& data);
+  static void add_tallies(EnsembleData& into, const EnsembleData& from);
+  static void write_tallies(const EnsembleData& data, const std::filesystem::path& dir);
+  static void read_tallies(EnsembleData& data, const std::filesystem::path& dir);
 };
-
-// Runs the shard's realisations over threads; results do not depend on the thread count. With a
-// journal each finished batch is written as raw records into its folder, and the batches it
-// already holds are read instead of run (a resumed run): the result is the same either way.
-EnsembleData run_ensemble(const EnsembleSpec& spec, BatchJournal* journal = nullptr);
-
-// The experiment as ensemble.json records it (with its shard), and back.
-nlohmann::json ensemble_description(const EnsembleSpec& spec);
-EnsembleSpec ensemble_spec(const nlohmann::json& description, const std::string& source);
-
-// Raw records and statistics into `dir` (statistics and figures via ensemble_statistics.hpp).
-void write_ensemble_raw(const EnsembleData& data, const std::filesystem::path& dir);
-EnsembleData read_ensemble_raw(const std::filesystem::path& dir);
-
-// Merges shard folders; checks that they belong to one experiment and cover every shard once.
-EnsembleData combine_shards(const std::vector<std::filesystem::path>& dirs);
+static_assert(EnsembleModel<LandscapeEnsemble>);
 
 }  // namespace nvs::coarsen1d

@@ -1,5 +1,5 @@
 add_library(nvs_common
-  atomic_file.cpp brent_solver.cpp csv_table.cpp gsl_errors.cpp number_format.cpp power_law_fit.cpp progress.cpp
+  atomic_file.cpp brent_solver.cpp csv_table.cpp ensemble_folder.cpp merge_times_file.cpp gsl_errors.cpp number_format.cpp power_law_fit.cpp progress.cpp
   random_streams.cpp statistics.cpp tau_statistics.cpp thread_pool.cpp worker_team.cpp figures.cpp batch_journal.cpp ensemble_shards.cpp)
 add_library(nvs::common ALIAS nvs_common)
 target_include_directories(nvs_common PUBLIC ${PROJECT_SOURCE_DIR})
