@@ -297,8 +297,8 @@ TEST_CASE("taken-over blocks: a thread that takes another's blocks changes no bi
 }
 
 TEST_CASE("angle of repose: the flank fit recovers the slopes of a constructed heap", "[dem][validation]") {
-  // A heap along x with flanks of 15 and 25 degrees, peak at x = 30 mm, 6 mm high: beads at random
-  // x, each column of beads topped at the surface height over its own x.
+  // A heap along x with flanks of 15 and 25 degrees, peak at x = 30 mm, 6 mm high: stacks of
+  // touching beads at random x, each from the floor up to the surface height over its own x.
   constexpr double radius = 0.25e-3, peak_x = 0.03, peak_h = 6e-3;
   const double left = std::tan(15.0 * std::numbers::pi / 180.0), right = std::tan(25.0 * std::numbers::pi / 180.0);
   auto surface = [&](double x) { return std::max(0.0, peak_h - (x < peak_x ? left * (peak_x - x) : right * (x - peak_x))); };
@@ -308,8 +308,7 @@ TEST_CASE("angle of repose: the flank fit recovers the slopes of a constructed h
   for (int k = 0; k < 4000; ++k) {
     const double x = along(rng), top = surface(x);
     if (top < 2.0 * radius) continue;
-    p.add({x, 1e-3, top - radius}, {}, {}, radius, 2500.0);
-    p.add({x, 1e-3, 0.5 * (top - radius)}, {}, {}, radius, 2500.0);
+    for (double z = top - radius; z >= radius; z -= 2.0 * radius) p.add({x, 1e-3, z}, {}, {}, radius, 2500.0);
   }
   const auto r = validation::heap_flank_angles(p, 0.0, 0.06);
   CHECK(r.left_deg == Approx(15.0).margin(0.5));
