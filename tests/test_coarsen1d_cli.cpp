@@ -250,13 +250,22 @@ TEST_CASE("coarsen1d CLI: a realisation the solver gives up on is recorded and l
   CHECK(read_text(box.dir / "combined" / "slope_counts.csv") == read_text(box.dir / "whole" / "slope_counts.csv"));
 }
 
-TEST_CASE("coarsen1d CLI: combine refuses a merge_times.csv record with more merges than N0 - 1", "[coarsen1d][cli][input]") {
-  Sandbox box;
-  const fs::path shard0 = box.dir / "shard0", shard1 = box.dir / "shard1";
+namespace {
+
+// Shards 0/2 and 1/2 of a 4-run ensemble of 5 heaps, for combine to read after a file is damaged.
+void write_two_small_shards(Sandbox& box, const fs::path& shard0, const fs::path& shard1) {
   for (const auto& [shard, dir] : {std::pair{"0/2", shard0}, std::pair{"1/2", shard1}}) {
     REQUIRE(box.nvs("coarsen1d ensemble --runs 4 --heaps 5 --seed 1 --threads 1 --shard " + std::string(shard) +
                     " --out " + quoted(dir)).status == 0);
   }
+}
+
+}  // namespace
+
+TEST_CASE("coarsen1d CLI: combine refuses a merge_times.csv record with more merges than N0 - 1", "[coarsen1d][cli][input]") {
+  Sandbox box;
+  const fs::path shard0 = box.dir / "shard0", shard1 = box.dir / "shard1";
+  write_two_small_shards(box, shard0, shard1);
   const auto merges = shard0 / "merge_times.csv";
   std::string text = read_text(merges);
   const auto first_record = text.find('\n') + 1;
@@ -271,10 +280,7 @@ TEST_CASE("coarsen1d CLI: combine refuses a merge_times.csv record with more mer
 TEST_CASE("coarsen1d CLI: combine refuses a slope_counts.csv row out of range, naming the file and line", "[coarsen1d][cli][input]") {
   Sandbox box;
   const fs::path shard0 = box.dir / "shard0", shard1 = box.dir / "shard1";
-  for (const auto& [shard, dir] : {std::pair{"0/2", shard0}, std::pair{"1/2", shard1}}) {
-    REQUIRE(box.nvs("coarsen1d ensemble --runs 4 --heaps 5 --seed 1 --threads 1 --shard " + std::string(shard) +
-                    " --out " + quoted(dir)).status == 0);
-  }
+  write_two_small_shards(box, shard0, shard1);
   const auto counts = shard0 / "slope_counts.csv";
   const std::string original = read_text(counts);
   const auto first_row = original.find('\n') + 1;
