@@ -124,6 +124,12 @@ std::vector<MergeTimesRow> read_merge_times(const std::filesystem::path& path, c
       double t = 0.0;
       const std::string_view field = fields[leading + k];
       if (!parse_field(field, t) || !std::isfinite(t)) fail("merge time '" + std::string(field) + "' is not a finite number");
+      // A run starts at t = 0 and merges in time order: a time out of order makes a negative lifetime.
+      const double earlier = row.merge_times.empty() ? 0.0 : row.merge_times.back();
+      if (t < earlier) {
+        fail("merge time " + format_double(t) + " comes before " +
+             (row.merge_times.empty() ? "the start, t = 0" : "the merge before it, " + format_double(earlier)));
+      }
       row.merge_times.push_back(t);
     }
     rows.push_back(std::move(row));

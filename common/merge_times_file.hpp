@@ -49,7 +49,8 @@ class MergeTimesText {
 
 // Reads `path`: the header as the format writes it, and each record checked: the realisation a
 // whole number of the format's shard, after the one before; the model's columns whole numbers in
-// their range; M whole in 0..N0-1 with M finite merge times. Blank lines are skipped.
+// their range; M whole in 0..N0-1 with M finite merge times, none negative or before the one
+// before it. Blank lines are skipped.
 std::vector<MergeTimesRow> read_merge_times(const std::filesystem::path& path, const MergeTimesFormat& format);
 
 }  // namespace nvs

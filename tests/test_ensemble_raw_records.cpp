@@ -139,6 +139,8 @@ void check_refusals(Sandbox& box) {
       {3, "1," + own + "1,inf", "merge time 'inf' is not a finite number"},
       {3, "1," + own + "1,1e999", "merge time '1e999' is not a finite number"},
       {3, "1," + own + "1,0.5x", "merge time '0.5x' is not a finite number"},
+      {3, "1," + own + "1,-0.5", "merge time -0.5 comes before the start, t = 0"},
+      {3, "1," + own + "2,0.5,0.25", "merge time 0.25 comes before the merge before it, 0.5"},
       {3, "1", "'1' is not a record (realisation,"},
   };
   if constexpr (std::is_same_v<M, ConeEnsemble>) {
